@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(qtutor VERSION 0.1.0 DESCRIPTION "Step-by-step worked-solution tutor for quaternion algebra" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(QTUTOR_BUILD_TESTS "Build the test suite" ON)
+option(QTUTOR_WERROR "Treat warnings as errors" OFF)
+
+# Every target of ours links this to get the same warnings.
+add_library(qtutor_warnings INTERFACE)
+target_compile_options(qtutor_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(QTUTOR_WERROR)
+  target_compile_options(qtutor_warnings INTERFACE -Werror)
+endif()
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(content)
+add_subdirectory(src/qtutor/core)
+add_subdirectory(src/qtutor/render)
+add_subdirectory(src/qtutor/cli)
+
+if(QTUTOR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,11 @@
+# cli: one file per subcommand; main.cpp only wires them. Adds CLI11.
+set(QTUTOR_CLI_SOURCES
+  app.cpp
+  error_report.cpp
+)
+
+add_library(qtutor_cli STATIC ${QTUTOR_CLI_SOURCES})
+target_link_libraries(qtutor_cli PUBLIC qtutor_render CLI11::CLI11 PRIVATE qtutor_warnings)
+
+add_executable(qtutor main.cpp)
+target_link_libraries(qtutor PRIVATE qtutor_cli qtutor_warnings)

@@ -1,0 +1,25 @@
+# core: exact numbers, types, expression tree, solvers, input reading. Standard library only.
+set(QTUTOR_CORE_NUMBER_SOURCES
+  angle.cpp
+  exact.cpp
+  expr.cpp
+  kind.cpp
+  matrix3.cpp
+  number.cpp
+  quaternion.cpp
+  rational.cpp
+  rotation.cpp
+  trig.cpp
+  vec3.cpp
+)
+
+set(QTUTOR_CORE_SOLVER_SOURCES
+)
+
+set(QTUTOR_CORE_INPUT_SOURCES
+)
+
+add_library(qtutor_core STATIC ${QTUTOR_CORE_NUMBER_SOURCES} ${QTUTOR_CORE_SOLVER_SOURCES} ${QTUTOR_CORE_INPUT_SOURCES})
+target_include_directories(qtutor_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
+target_compile_features(qtutor_core PUBLIC cxx_std_20)
+target_link_libraries(qtutor_core PRIVATE qtutor_warnings)

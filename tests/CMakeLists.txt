@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(GoogleTest)
+
+# One executable per layer.
+set(QTUTOR_TEST_CORE_SOURCES
+  core/test_exact.cpp
+)
+set(QTUTOR_TEST_CORE_SOLVER_SOURCES
+)
+set(QTUTOR_TEST_CORE_INPUT_SOURCES
+)
+add_executable(test_core ${QTUTOR_TEST_CORE_SOURCES} ${QTUTOR_TEST_CORE_SOLVER_SOURCES} ${QTUTOR_TEST_CORE_INPUT_SOURCES})
+target_link_libraries(test_core PRIVATE qtutor_core Eigen3::Eigen GTest::gtest_main qtutor_warnings)
+gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
