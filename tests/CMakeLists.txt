@@ -9,6 +9,8 @@ set(QTUTOR_TEST_CORE_SOURCES
 set(QTUTOR_TEST_CORE_SOLVER_SOURCES
 )
 set(QTUTOR_TEST_CORE_INPUT_SOURCES
+  core/test_input_parser.cpp
+  core/test_problem_reader.cpp
 )
 add_executable(test_core ${QTUTOR_TEST_CORE_SOURCES} ${QTUTOR_TEST_CORE_SOLVER_SOURCES} ${QTUTOR_TEST_CORE_INPUT_SOURCES})
 target_link_libraries(test_core PRIVATE qtutor_core Eigen3::Eigen GTest::gtest_main qtutor_warnings)

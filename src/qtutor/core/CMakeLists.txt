@@ -17,6 +17,9 @@ set(QTUTOR_CORE_SOLVER_SOURCES
 )
 
 set(QTUTOR_CORE_INPUT_SOURCES
+  input_lexer.cpp
+  input_parser.cpp
+  problem_reader.cpp
 )
 
 add_library(qtutor_core STATIC ${QTUTOR_CORE_NUMBER_SOURCES} ${QTUTOR_CORE_SOLVER_SOURCES} ${QTUTOR_CORE_INPUT_SOURCES})
