@@ -92,6 +92,12 @@ TEST(Exact, DivisionRationalizes) {
     EXPECT_THROW(Exact(1) / Exact(0), MathError);
 }
 
+TEST(Exact, HugeRadicandsAreOutOfRangeNotSlow) {
+    EXPECT_THROW(root(9223372036854775783LL), OverflowError); // a prime near 2^63
+    EXPECT_THROW(root(3000000019LL) * root(3000000037LL), OverflowError);
+    EXPECT_EQ(root(999999999989LL).terms().size(), 1U); // a prime just under the bound
+}
+
 TEST(Exact, SignIsExact) {
     EXPECT_EQ((root(2) - Exact(1)).sign(), 1);
     EXPECT_EQ((root(2) - Exact(Rational(99, 70))).sign(), -1);     // 99/70 = 1.4142857 > √2

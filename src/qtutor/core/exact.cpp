@@ -18,7 +18,9 @@ std::int64_t isqrt(std::int64_t n) {
     return r;
 }
 
-// Smallest prime factor of n > 1 (radicands are square-free and small in practice).
+constexpr std::int64_t max_radicand = 1'000'000'000'000; // trial division to 10^6 at most
+
+// Smallest prime factor of n > 1 (n ≤ max_radicand, so at most 10^6 divisions).
 std::int64_t smallest_prime_factor(std::int64_t n) {
     if (n % 2 == 0) return 2;
     for (std::int64_t p = 3; p <= n / p; p += 2) {
@@ -34,18 +36,13 @@ SquareFreeSplit multiply_radicands(std::int64_t a, std::int64_t b) {
     return {g, checked_mul(a / g, b / g)};
 }
 
-// The largest prime dividing some radicand of the terms, or 0 when all are rational.
+// A prime dividing some radicand of the terms, or 0 when all are rational.
+// Any such prime serves: each conjugate step removes the one it is given.
 std::int64_t pick_prime(const std::vector<SurdTerm>& terms) {
-    std::int64_t best = 0;
     for (const auto& t : terms) {
-        std::int64_t n = t.radicand;
-        while (n > 1) {
-            const std::int64_t p = smallest_prime_factor(n);
-            best = std::max(best, p);
-            n /= p;
-        }
+        if (t.radicand > 1) return smallest_prime_factor(t.radicand);
     }
-    return best;
+    return 0;
 }
 
 // Writes x = a + b·√p, where neither a nor b involves √p.
@@ -122,6 +119,9 @@ std::optional<Exact> Exact::sqrt() const {
 
 void Exact::add_term(const SurdTerm& term) {
     if (term.coefficient.is_zero()) return;
+    // Radicands are factored by trial division (sign, division): beyond this
+    // bound that would take seconds, so the number counts as out of range.
+    if (term.radicand > max_radicand) throw OverflowError("square root too large for exact arithmetic");
     auto it = std::lower_bound(m_terms.begin(), m_terms.end(), term.radicand,
                                [](const SurdTerm& t, std::int64_t r) { return t.radicand < r; });
     if (it != m_terms.end() && it->radicand == term.radicand) {

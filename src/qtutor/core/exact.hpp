@@ -20,7 +20,8 @@ struct SurdTerm {
 // An exact real number Σ rᵢ·√sᵢ: rational rᵢ, distinct square-free sᵢ, kept
 // canonical (sorted by radicand, no zero terms), so equality is structural and
 // zero is the empty sum. Closed under + − × ÷; every operation is exact or
-// throws OverflowError; division by zero throws MathError.
+// throws OverflowError (also for radicands above 10^12, which could not be
+// factored quickly); division by zero throws MathError.
 class Exact {
 public:
     Exact() = default;
