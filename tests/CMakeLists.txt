@@ -4,14 +4,18 @@ include(GoogleTest)
 
 # One executable per layer.
 set(QTUTOR_TEST_CORE_SOURCES
+  core/test_crosscheck_eigen.cpp
   core/test_exact.cpp
+  core/test_properties.cpp
 )
 set(QTUTOR_TEST_CORE_SOLVER_SOURCES
+  core/test_chapter_examples.cpp
 )
 set(QTUTOR_TEST_CORE_INPUT_SOURCES
   core/test_input_parser.cpp
   core/test_problem_reader.cpp
 )
 add_executable(test_core ${QTUTOR_TEST_CORE_SOURCES} ${QTUTOR_TEST_CORE_SOLVER_SOURCES} ${QTUTOR_TEST_CORE_INPUT_SOURCES})
+target_include_directories(test_core PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_core PRIVATE qtutor_core Eigen3::Eigen GTest::gtest_main qtutor_warnings)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)

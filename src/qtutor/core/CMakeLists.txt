@@ -14,6 +14,21 @@ set(QTUTOR_CORE_NUMBER_SOURCES
 )
 
 set(QTUTOR_CORE_SOLVER_SOURCES
+  solve.cpp
+  solvers/angle_between.cpp
+  solvers/answer.cpp
+  solvers/conjugate.cpp
+  solvers/dot.cpp
+  solvers/exponential.cpp
+  solvers/inverse.cpp
+  solvers/linear_combination.cpp
+  solvers/literals.cpp
+  solvers/norm.cpp
+  solvers/parts.cpp
+  solvers/product.cpp
+  solvers/rotate_vector.cpp
+  solvers/rotation_matrix.cpp
+  solvers/rotation_quaternion.cpp
 )
 
 set(QTUTOR_CORE_INPUT_SOURCES

@@ -41,12 +41,15 @@ Number operator-(const Number& a, const Number& b) {
 
 Number operator*(const Number& a, const Number& b) {
     if (a.m_exact && b.m_exact) return a.m_value * b.m_value;
+    // An exact zero annihilates: 0 · cos 25° is exactly 0, not 0.0000.
+    if ((a.m_exact && a.m_value.is_zero()) || (b.m_exact && b.m_value.is_zero())) return Number(0);
     return Number::approximate(a.to_double() * b.to_double());
 }
 
 Number operator/(const Number& a, const Number& b) {
     if (b.is_zero()) throw MathError("division by zero");
     if (a.m_exact && b.m_exact) return a.m_value / b.m_value;
+    if (a.m_exact && a.m_value.is_zero()) return Number(0);
     return Number::approximate(a.to_double() / b.to_double());
 }
 

@@ -7,7 +7,8 @@ namespace qtutor {
 // A real number as qtutor computes with it: exact (Σ r·√s) whenever the
 // chapter's methods allow, otherwise a decimal approximation (cos 25°,
 // acos 0.3). Arithmetic stays exact while both sides are exact; once an
-// approximate value is involved the result is approximate.
+// approximate value is involved the result is approximate, except that an
+// exact zero factor gives an exact zero.
 class Number {
 public:
     Number() = default;
