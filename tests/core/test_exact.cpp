@@ -103,6 +103,10 @@ TEST(Exact, SignIsExact) {
     EXPECT_EQ((root(2) - Exact(Rational(99, 70))).sign(), -1);     // 99/70 = 1.4142857 > √2
     EXPECT_EQ((root(2) - Exact(Rational(1393, 985))).sign(), 1);   // 1393/985 = 1.4142132 < √2
     EXPECT_EQ((root(6) + root(2) - root(15)).sign(), -1); // 3.8637 − 3.8730
+    // Within 1e-16 of √2: too close for the decimal fast path, decided exactly.
+    EXPECT_EQ((root(2) - Exact(Rational(54608393, 38613965))).sign(), 1);
+    EXPECT_EQ((root(2) - Exact(Rational(131836323, 93222358))).sign(), -1);
+    EXPECT_EQ((Exact(Rational(131836323, 93222358)) - root(2)).sign(), 1);
     EXPECT_EQ(Exact(0).sign(), 0);
     EXPECT_LT(root(2, Rational(1, 2)), root(3, Rational(1, 2)));
 }
@@ -118,6 +122,10 @@ TEST(Number, ExactStaysExactApproximateSpreads) {
     EXPECT_EQ(a * a, Number(2));
     EXPECT_FALSE((a + b).is_exact());
     EXPECT_NEAR((a + b).to_double(), std::sqrt(2.0) + 0.5, 1e-15);
+    EXPECT_TRUE((Number(0) * b).is_exact());
+    EXPECT_TRUE((b * Number(0)).is_zero());
+    EXPECT_TRUE((Number(0) / b).is_exact());
+    EXPECT_FALSE((Number(0) + b).is_exact());
     EXPECT_TRUE(Number(Rational(9, 4)).sqrt().is_exact());
     EXPECT_EQ(Number(Rational(9, 4)).sqrt(), Number(Rational(3, 2)));
     EXPECT_FALSE(Number(root(2)).sqrt().is_exact());

@@ -135,6 +135,18 @@ void Exact::add_term(const SurdTerm& term) {
 int Exact::sign() const {
     if (m_terms.empty()) return 0;
     if (is_rational()) return m_terms.front().coefficient.sign();
+    // Fast path: in long double each term is off by far less than 1e-15 of
+    // its size, so a sum farther than that from zero has the sign it shows.
+    long double sum = 0;
+    long double magnitude = 0;
+    for (const auto& t : m_terms) {
+        const long double term = static_cast<long double>(t.coefficient.num()) / t.coefficient.den() *
+                                 std::sqrt(static_cast<long double>(t.radicand));
+        sum += term;
+        magnitude += std::fabs(term);
+    }
+    if (std::fabs(sum) > 1e-15L * magnitude) return sum > 0 ? 1 : -1;
+    // Too close to zero to trust the decimals: decide exactly.
     // x = a + b√p with a, b free of √p. When a and b disagree in sign, the
     // larger of a² and p·b² (both free of √p) decides; recursion removes one
     // prime per level, so it ends in rationals. Never zero: x is nonzero and

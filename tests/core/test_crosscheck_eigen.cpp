@@ -1,0 +1,215 @@
+// Every kind with a numeric answer, solved by qtutor on 10,000 random inputs,
+// against Eigen (an independent implementation, in doubles).
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "qtutor/core/rotation.hpp"
+#include "qtutor/core/solve.hpp"
+#include "support/random_inputs.hpp"
+
+using namespace qtutor;
+using qtutor::testing::RandomInputs;
+
+namespace {
+
+constexpr int inputs_per_kind = 10000;
+
+Eigen::Quaterniond to_eigen(const Quaternion& q) {
+    return {q.w.to_double(), q.x.to_double(), q.y.to_double(), q.z.to_double()};
+}
+
+Eigen::Vector3d to_eigen(const Vec3& v) { return {v.x.to_double(), v.y.to_double(), v.z.to_double()}; }
+
+std::vector<double> values(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+std::vector<double> values(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+std::vector<double> values(const Eigen::Matrix3d& m) {
+    std::vector<double> out;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) out.push_back(m(r, c));
+    return out;
+}
+
+double radians(const Angle& a) { return a.degrees.to_double() * std::numbers::pi / 180.0; }
+
+Eigen::AngleAxisd eigen_rotation(const Problem& p) { return {radians(*p.angle), to_eigen(*p.axis).normalized()}; }
+
+// Draws a problem, solves it with qtutor, computes the expected values with
+// Eigen, and compares component by component.
+void cross_check(Kind kind, std::uint64_t seed, const std::function<Problem(RandomInputs&)>& draw,
+                 const std::function<std::vector<double>(const Problem&)>& expected) {
+    RandomInputs random(seed);
+    for (int i = 0; i < inputs_per_kind; ++i) {
+        Problem problem = draw(random);
+        problem.kind = kind;
+        const Solution solution = solve(problem);
+        const std::vector<double> want = expected(problem);
+        ASSERT_EQ(solution.answer.values.size(), want.size()) << kind_info(kind).name;
+        for (std::size_t c = 0; c < want.size(); ++c) {
+            const double got = solution.answer.values[c].to_double();
+            ASSERT_NEAR(got, want[c], 1e-9 * std::max(1.0, std::fabs(want[c])))
+                << kind_info(kind).name << " input " << i << " component " << c;
+        }
+    }
+}
+
+Problem one_quaternion(RandomInputs& r) {
+    Problem p;
+    p.quaternions = {r.nonzero_quaternion()};
+    return p;
+}
+
+Problem two_quaternions(RandomInputs& r) {
+    Problem p;
+    p.quaternions = {r.nonzero_quaternion(), r.nonzero_quaternion()};
+    return p;
+}
+
+Problem axis_and_angle(RandomInputs& r) {
+    Problem p;
+    p.axis = r.axis();
+    p.angle = r.angle();
+    return p;
+}
+
+} // namespace
+
+TEST(CrossCheckEigen, Parts) {
+    cross_check(Kind::Parts, 11, one_quaternion, [](const Problem& p) { return values(to_eigen(p.quaternions[0])); });
+}
+
+TEST(CrossCheckEigen, FromParts) {
+    cross_check(
+        Kind::FromParts, 12,
+        [](RandomInputs& r) {
+            Problem p;
+            p.scalars = {r.component()};
+            p.vector = r.vector();
+            return p;
+        },
+        [](const Problem& p) {
+            const Eigen::Vector3d v = to_eigen(*p.vector);
+            return values(Eigen::Quaterniond(p.scalars[0].to_double(), v.x(), v.y(), v.z()));
+        });
+}
+
+TEST(CrossCheckEigen, Norm) {
+    cross_check(Kind::Norm, 13, one_quaternion,
+                [](const Problem& p) { return std::vector{to_eigen(p.quaternions[0]).squaredNorm()}; });
+}
+
+TEST(CrossCheckEigen, Length) {
+    cross_check(Kind::Length, 14, one_quaternion,
+                [](const Problem& p) { return std::vector{to_eigen(p.quaternions[0]).norm()}; });
+}
+
+TEST(CrossCheckEigen, Normalize) {
+    cross_check(Kind::Normalize, 15, one_quaternion,
+                [](const Problem& p) { return values(to_eigen(p.quaternions[0]).normalized()); });
+}
+
+TEST(CrossCheckEigen, Conjugate) {
+    cross_check(Kind::Conjugate, 16, one_quaternion,
+                [](const Problem& p) { return values(to_eigen(p.quaternions[0]).conjugate()); });
+}
+
+TEST(CrossCheckEigen, Inverse) {
+    cross_check(Kind::Inverse, 17, one_quaternion,
+                [](const Problem& p) { return values(to_eigen(p.quaternions[0]).inverse()); });
+}
+
+TEST(CrossCheckEigen, Dot) {
+    cross_check(Kind::Dot, 18, two_quaternions, [](const Problem& p) {
+        return std::vector{to_eigen(p.quaternions[0]).dot(to_eigen(p.quaternions[1]))};
+    });
+}
+
+TEST(CrossCheckEigen, Add) {
+    cross_check(Kind::Add, 19, two_quaternions, [](const Problem& p) {
+        return values(Eigen::Quaterniond(to_eigen(p.quaternions[0]).coeffs() + to_eigen(p.quaternions[1]).coeffs()));
+    });
+}
+
+TEST(CrossCheckEigen, Combine) {
+    cross_check(
+        Kind::Combine, 20,
+        [](RandomInputs& r) {
+            Problem p = two_quaternions(r);
+            p.scalars = {Number(r.integer(-5, 5)), Number(r.integer(-5, 5))};
+            return p;
+        },
+        [](const Problem& p) {
+            return values(Eigen::Quaterniond(p.scalars[0].to_double() * to_eigen(p.quaternions[0]).coeffs() +
+                                             p.scalars[1].to_double() * to_eigen(p.quaternions[1]).coeffs()));
+        });
+}
+
+TEST(CrossCheckEigen, Product) {
+    cross_check(Kind::Product, 21, two_quaternions, [](const Problem& p) {
+        return values(to_eigen(p.quaternions[0]) * to_eigen(p.quaternions[1]));
+    });
+}
+
+TEST(CrossCheckEigen, Rotation) {
+    cross_check(Kind::Rotation, 22, axis_and_angle,
+                [](const Problem& p) { return values(Eigen::Quaterniond(eigen_rotation(p))); });
+}
+
+TEST(CrossCheckEigen, AngleBetween) {
+    cross_check(Kind::Angle, 23, two_quaternions, [](const Problem& p) {
+        const double cosine = to_eigen(p.quaternions[0]).normalized().dot(to_eigen(p.quaternions[1]).normalized());
+        return std::vector{std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi};
+    });
+}
+
+TEST(CrossCheckEigen, Exponential) {
+    cross_check(Kind::Exp, 24, axis_and_angle,
+                [](const Problem& p) { return values(Eigen::Quaterniond(eigen_rotation(p))); });
+}
+
+TEST(CrossCheckEigen, Vector) {
+    cross_check(
+        Kind::Vector, 25,
+        [](RandomInputs& r) {
+            Problem p;
+            p.vector = r.vector();
+            return p;
+        },
+        [](const Problem& p) {
+            const Eigen::Vector3d v = to_eigen(*p.vector);
+            return values(Eigen::Quaterniond(0.0, v.x(), v.y(), v.z()));
+        });
+}
+
+TEST(CrossCheckEigen, Rotate) {
+    cross_check(
+        Kind::Rotate, 26,
+        [](RandomInputs& r) {
+            Problem p = axis_and_angle(r);
+            p.vector = r.vector();
+            return p;
+        },
+        [](const Problem& p) { return values(Eigen::Vector3d(Eigen::Quaterniond(eigen_rotation(p)) * to_eigen(*p.vector))); });
+}
+
+TEST(CrossCheckEigen, Matrix) {
+    cross_check(
+        Kind::Matrix, 27,
+        [](RandomInputs& r) {
+            // Section 10's matrix is a rotation for unit quaternions.
+            Problem p;
+            const Vec3 axis = r.axis();
+            p.quaternions = {rotation_quaternion(axis, r.angle())};
+            return p;
+        },
+        [](const Problem& p) { return values(Eigen::Matrix3d(to_eigen(p.quaternions[0]).toRotationMatrix())); });
+}
+
+TEST(CrossCheckEigen, Rodrigues) {
+    cross_check(Kind::Rodrigues, 28, axis_and_angle,
+                [](const Problem& p) { return values(Eigen::Matrix3d(eigen_rotation(p).toRotationMatrix())); });
+}

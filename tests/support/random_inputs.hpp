@@ -1,0 +1,67 @@
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include "qtutor/core/angle.hpp"
+#include "qtutor/core/exact.hpp"
+#include "qtutor/core/quaternion.hpp"
+#include "qtutor/core/vec3.hpp"
+
+namespace qtutor::testing {
+
+// Random exact inputs for property tests and cross-checks. mt19937_64's output
+// is fixed by the standard, and the mapping to ranges is our own, so every
+// machine draws the same inputs.
+class RandomInputs {
+public:
+    explicit RandomInputs(std::uint64_t seed) : m_engine(seed) {}
+
+    // A uniform integer in [low, high].
+    std::int64_t integer(std::int64_t low, std::int64_t high) {
+        const auto span = static_cast<std::uint64_t>(high - low) + 1;
+        return low + static_cast<std::int64_t>(m_engine() % span);
+    }
+
+    // Mostly small integers, sometimes a fraction or a multiple of a root.
+    Number component() {
+        switch (integer(0, 5)) {
+            case 0: return Number(Rational(integer(-9, 9), integer(1, 6)));
+            case 1: return Number(Exact::sqrt_of(integer(2, 7), Rational(integer(-3, 3), integer(1, 4))));
+            default: return Number(integer(-9, 9));
+        }
+    }
+
+    Quaternion quaternion() { return {component(), component(), component(), component()}; }
+
+    Quaternion nonzero_quaternion() {
+        Quaternion q = quaternion();
+        while (q.is_zero()) q = quaternion();
+        return q;
+    }
+
+    Vec3 vector() { return {component(), component(), component()}; }
+
+    // A nonzero axis with small integer components.
+    Vec3 axis() {
+        Vec3 v;
+        do {
+            v = {Number(integer(-4, 4)), Number(integer(-4, 4)), Number(integer(-4, 4))};
+        } while (v.is_zero());
+        return v;
+    }
+
+    // Half the time a multiple of 15° (exact), else any whole number of degrees.
+    Angle angle() {
+        if (integer(0, 1) == 0) return Angle::from_degrees(Number(15 * integer(-24, 24)));
+        return Angle::from_degrees(Number(integer(-360, 360)));
+    }
+
+    // A multiple of 30°: its half is a multiple of 15°, so every rotation built from it is exact.
+    Angle exact_angle() { return Angle::from_degrees(Number(30 * integer(-12, 12))); }
+
+private:
+    std::mt19937_64 m_engine;
+};
+
+} // namespace qtutor::testing
