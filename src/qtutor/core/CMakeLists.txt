@@ -37,7 +37,18 @@ set(QTUTOR_CORE_INPUT_SOURCES
   problem_reader.cpp
 )
 
-add_library(qtutor_core STATIC ${QTUTOR_CORE_NUMBER_SOURCES} ${QTUTOR_CORE_SOLVER_SOURCES} ${QTUTOR_CORE_INPUT_SOURCES})
+set(QTUTOR_CORE_GENERATOR_SOURCES
+  exercise_generator.cpp
+  generator_spec.cpp
+  random.cpp
+  generators/algebra_generators.cpp
+  generators/answer_check.cpp
+  generators/draw_context.cpp
+  generators/rotation_generators.cpp
+  generators/section_selection.cpp
+)
+
+add_library(qtutor_core STATIC ${QTUTOR_CORE_NUMBER_SOURCES} ${QTUTOR_CORE_SOLVER_SOURCES} ${QTUTOR_CORE_INPUT_SOURCES} ${QTUTOR_CORE_GENERATOR_SOURCES})
 target_include_directories(qtutor_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_compile_features(qtutor_core PUBLIC cxx_std_20)
 target_link_libraries(qtutor_core PRIVATE qtutor_warnings)
