@@ -2,6 +2,7 @@
 # anywhere without its source tree.
 set(QTUTOR_CONTENT_FILES
   phrases.json
+  sections.json
 )
 
 set(generated "${CMAKE_CURRENT_BINARY_DIR}/content_files.cpp")
@@ -9,7 +10,7 @@ list(TRANSFORM QTUTOR_CONTENT_FILES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPU
 add_custom_command(
   OUTPUT "${generated}"
   COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}" "-DFILES=${QTUTOR_CONTENT_FILES}"
-          "-DOUTPUT=${generated}" -P "${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake"
+          "-DOUTPUT=${generated}" -DNAMESPACE=content "-DHEADER=qtutor/content/content.hpp" -P "${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake"
   DEPENDS ${content_paths} "${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake"
   COMMENT "Embedding content/"
   VERBATIM)

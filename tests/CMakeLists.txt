@@ -23,3 +23,32 @@ add_executable(test_core ${QTUTOR_TEST_CORE_SOURCES} ${QTUTOR_TEST_CORE_SOLVER_S
 target_include_directories(test_core PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_core PRIVATE qtutor_core Eigen3::Eigen GTest::gtest_main qtutor_warnings)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
+
+set(QTUTOR_TEST_RENDER_SOURCES
+  render/test_printers.cpp
+  render/test_render_solved.cpp
+  render/test_solution_render.cpp
+)
+add_executable(test_render ${QTUTOR_TEST_RENDER_SOURCES})
+target_include_directories(test_render PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(test_render PRIVATE qtutor_render GTest::gtest_main qtutor_warnings)
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
+
+# The real content/sections.json: parsed, validated, and in step with the core tests' mirror.
+add_executable(test_content render/test_content_catalog.cpp)
+target_include_directories(test_content PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(test_content PRIVATE qtutor_render qtutor_content GTest::gtest_main qtutor_warnings)
+gtest_discover_tests(test_content DISCOVERY_TIMEOUT 60)
+
+# The command line as users run it: the real binary, in a child process.
+set(QTUTOR_TEST_CLI_SOURCES
+  cli/test_output_files.cpp
+  cli/test_solve_command.cpp
+  support/run_process.cpp
+)
+add_executable(test_cli ${QTUTOR_TEST_CLI_SOURCES})
+target_include_directories(test_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(test_cli PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\"")
+target_link_libraries(test_cli PRIVATE qtutor_cli GTest::gtest_main qtutor_warnings)
+add_dependencies(test_cli qtutor)
+gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,9 @@
 # cli: one file per subcommand; main.cpp only wires them. Adds CLI11.
 set(QTUTOR_CLI_SOURCES
   app.cpp
+  solve_command.cpp
   error_report.cpp
+  output_files.cpp
 )
 
 add_library(qtutor_cli STATIC ${QTUTOR_CLI_SOURCES})

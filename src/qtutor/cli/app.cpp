@@ -1,32 +1,44 @@
 #include "qtutor/cli/app.hpp"
 
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
-#include "qtutor/core/errors.hpp"
 #include "qtutor/cli/error_report.hpp"
+#include "qtutor/cli/solve_command.hpp"
+#include "qtutor/core/errors.hpp"
 
 namespace qtutor::cli {
 
 int run(int argc, char** argv) {
-    CLI::App app{"qtutor: step-by-step worked solutions for quaternion algebra", "qtutor"};
+    CLI::App app{"qtutor: step-by-step worked solutions for quaternion algebra (chapter 7)", "qtutor"};
     app.set_version_flag("--version", "qtutor 0.1.0");
     app.require_subcommand(1);
+    app.footer(kinds_help());
+
+    int status = 0;
+    setup_solve(app, &status);
 
     try {
         app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
+    } catch (const CLI::Success& e) {
+        return app.exit(e); // --help, --version
     } catch (const CLI::ParseError& e) {
         report_error(std::cerr, e.what());
         return 2;
+    } catch (const InputError& e) {
+        report_input_error(std::cerr, e);
+        return 2;
+    } catch (const Error& e) {
+        report_error(std::cerr, e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        // A bug, not the user's fault: say so plainly instead of aborting.
+        report_error(std::cerr, std::string("internal error: ") + e.what());
+        return 70;
     }
-    return 0;
+    return status;
 }
 
 } // namespace qtutor::cli

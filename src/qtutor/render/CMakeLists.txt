@@ -1,6 +1,21 @@
 # render: printers of the expression tree and document renderers. Adds fmt and nlohmann-json.
 set(QTUTOR_RENDER_SOURCES
   phrase_catalog.cpp
+  file_name.cpp
+  content_catalog.cpp
+  expr_printer.cpp
+  latex_printer.cpp
+  latex_text.cpp
+  linear_printer.cpp
+  number_layout.cpp
+  print_support.cpp
+  answer_display.cpp
+  json_renderer.cpp
+  latex_renderer.cpp
+  markdown_renderer.cpp
+  phrase_source.cpp
+  text_renderer.cpp
+  text_width.cpp
 )
 
 add_library(qtutor_render STATIC ${QTUTOR_RENDER_SOURCES})

@@ -1,0 +1,60 @@
+#include "qtutor/render/print_support.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace qtutor::detail {
+
+const Expr& child(const ExprNode& node, std::size_t i) {
+    if (i >= node.children.size() || !node.children[i]) {
+        throw std::logic_error("expression tree: a node lacks its operand " + std::to_string(i));
+    }
+    return node.children[i];
+}
+
+bool is_negative_number(const Expr& e) { return e && e->kind == ExprKind::Number && e->number.sign() < 0; }
+
+Expr negated_number(const Expr& e) { return ex::num(-e->number, e->form); }
+
+std::optional<std::int64_t> integer_exponent(const Expr& e) {
+    if (!e) return std::nullopt;
+    if (e->kind == ExprKind::Negate && !e->children.empty()) {
+        if (auto inner = integer_exponent(e->children[0])) return -*inner;
+        return std::nullopt;
+    }
+    if (e->kind != ExprKind::Number || !e->number.is_exact() || !e->number.exact().is_rational()) return std::nullopt;
+    const Rational r = e->number.exact().rational();
+    if (!r.is_integer()) return std::nullopt;
+    return r.num();
+}
+
+bool is_prose(const ExprNode& product) {
+    return product.kind == ExprKind::Product && product.product_style == ProductStyle::Implicit &&
+           std::any_of(product.children.begin(), product.children.end(),
+                       [](const Expr& f) { return f && f->kind == ExprKind::Text; });
+}
+
+std::optional<Expr> numerator_magnitude(const Expr& numerator) {
+    if (is_negative_number(numerator)) return negated_number(numerator);
+    if (numerator && numerator->kind == ExprKind::Negate) return child(numerator.node(), 0);
+    return std::nullopt;
+}
+
+std::optional<Expr> subtracted_magnitude(const Expr& term) {
+    if (!term) return std::nullopt;
+    if (auto magnitude = numerator_magnitude(term)) return magnitude;
+    const ExprNode& node = term.node();
+    if (node.kind == ExprKind::Product && !node.children.empty() && !is_prose(node)) {
+        if (auto first = numerator_magnitude(node.children[0])) {
+            std::vector<Expr> factors = node.children;
+            factors[0] = *first;
+            return ex::product(std::move(factors), node.product_style);
+        }
+    }
+    if (node.kind == ExprKind::Fraction && node.children.size() == 2) {
+        if (auto top = numerator_magnitude(node.children[0])) return ex::frac(*top, node.children[1]);
+    }
+    return std::nullopt;
+}
+
+} // namespace qtutor::detail

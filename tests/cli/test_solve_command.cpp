@@ -1,0 +1,169 @@
+// `qtutor solve` as a user runs it: the real binary, its output and exit status.
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "qtutor/core/kind.hpp"
+#include "support/run_process.hpp"
+
+using qtutor::testing::run_process;
+using nlohmann::json;
+
+namespace {
+
+const std::string qtutor_binary = QTUTOR_BINARY;
+
+qtutor::testing::ProcessResult solve(std::vector<std::string> args) {
+    args.insert(args.begin(), "solve");
+    return run_process(qtutor_binary, args);
+}
+
+json solve_json(std::vector<std::string> args) {
+    args.push_back("--format");
+    args.push_back("json");
+    const auto r = solve(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return json::parse(r.out);
+}
+
+int count_lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+} // namespace
+
+TEST(SolveCommand, ProductShowsTheChaptersSteps) {
+    const auto r = solve({"product", "[2,1,0,1]", "[3,1,2,1]"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    // Example 5.c.1, as the chapter writes it.
+    EXPECT_NE(r.out.find("3v⃗₁ = 3(1, 0, 1) = (3, 0, 3)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(1)(1) + (0)(2) + (1)(1) = 2"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(0 − 2)i⃗ − (1 − 1)j⃗ + (2 − 0)k⃗ = −2i⃗ + 2k⃗ = (−2, 0, 2)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("[6 − 2, (2, 4, 2) + (3, 0, 3) + (−2, 0, 2)] = [4, 3, 4, 7]"), std::string::npos) << r.out;
+}
+
+TEST(SolveCommand, JsonCarriesKindStepsAndAnswer) {
+    const json j = solve_json({"product", "[5,1,1,3]", "[2,2,0,1]"});
+    EXPECT_EQ(j["kind"], "product");
+    ASSERT_FALSE(j["steps"].empty());
+    for (const auto& step : j["steps"]) {
+        EXPECT_TRUE(step.contains("text"));
+        EXPECT_TRUE(step.contains("latex"));
+    }
+    EXPECT_EQ(j["answer"]["value"], json::parse("[5, 13, 7, 9]"));
+    EXPECT_EQ(j["answer"]["latex"].get<std::string>().find("[5, 13, 7, 9]") != std::string::npos, true)
+        << j["answer"]["latex"];
+}
+
+TEST(SolveCommand, JsonValueShapes) {
+    EXPECT_EQ(solve_json({"norm", "[1,0,2,-3]"})["answer"]["value"], 14);
+    EXPECT_EQ(solve_json({"parts", "[5,3,1,7]"})["answer"]["value"], json::parse(R"({"real": 5, "vector": [3, 1, 7]})"));
+    EXPECT_EQ(solve_json({"rotate", "(1,0,0)", "90", "(0,1,2)"})["answer"]["value"].size(), 3U);
+    const json matrix = solve_json({"matrix", "[0,1/3,2/3,2/3]"})["answer"]["value"];
+    ASSERT_EQ(matrix.size(), 3U);
+    EXPECT_EQ(matrix[0].size(), 3U);
+    // Section 10 for q = [0, 1/3, 2/3, 2/3]: the first row is 1 − 2y² − 2z², 2xy − 2wz, 2xz + 2wy.
+    EXPECT_NEAR(matrix[0][0].get<double>(), 1.0 - 8.0 / 9 - 8.0 / 9, 1e-12);
+    EXPECT_NEAR(matrix[0][1].get<double>(), 4.0 / 9, 1e-12);
+    const json angle = solve_json({"angle", "[sqrt(2)/2,0,sqrt(2)/2,0]", "[0,0,-1,0]"})["answer"];
+    EXPECT_EQ(angle["value"], 135);
+}
+
+TEST(SolveCommand, NegativeOperandsAreNumbersNotOptions) {
+    const json j = solve_json({"combine", "3", "[2,1,0,-1]", "-2", "[3,1,-2,1]"});
+    EXPECT_EQ(j["answer"]["value"], json::parse("[0, 1, 4, -5]"));
+    EXPECT_EQ(solve_json({"conjugate", "-k"})["answer"]["value"], json::parse("[0, 0, 0, 1]"));
+}
+
+TEST(SolveCommand, EveryKindsHelpExampleRunsInEveryFormat) {
+    for (const auto& info : qtutor::all_kinds()) {
+        std::vector<std::string> args{std::string(info.name)};
+        std::string example(info.example);
+        for (std::size_t start = 0; start < example.size();) {
+            const std::size_t end = std::min(example.find(' ', start), example.size());
+            args.push_back(example.substr(start, end - start));
+            start = end + 1;
+        }
+        for (const char* format : {"text", "md", "latex", "json"}) {
+            std::vector<std::string> with_format = args;
+            with_format.insert(with_format.end(), {"--format", format});
+            const auto r = solve(with_format);
+            EXPECT_EQ(r.status, 0) << info.name << " " << format << ": " << r.err;
+            EXPECT_FALSE(r.out.empty()) << info.name << " " << format;
+        }
+    }
+}
+
+TEST(SolveCommand, HelpListsEveryKindWithAnExample) {
+    const auto r = run_process(qtutor_binary, {"solve", "--help"});
+    ASSERT_EQ(r.status, 0);
+    for (const auto& info : qtutor::all_kinds()) {
+        EXPECT_NE(r.out.find(std::string(info.name)), std::string::npos) << info.name;
+        EXPECT_NE(r.out.find(std::string(info.example)), std::string::npos) << info.example;
+    }
+    const auto top = run_process(qtutor_binary, {"--help"});
+    EXPECT_EQ(top.status, 0);
+    EXPECT_NE(top.out.find("rodrigues"), std::string::npos);
+}
+
+TEST(SolveCommand, RationalizeOptionMovesRootsUp) {
+    const auto plain = solve({"normalize", "[1,1,2,-1]"});
+    const auto rationalized = solve({"normalize", "[1,1,2,-1]", "--rationalize"});
+    EXPECT_NE(plain.out.find("[1/√7, 1/√7, 2/√7, −1/√7]"), std::string::npos) << plain.out;
+    EXPECT_NE(rationalized.out.find("[√7/7, √7/7, 2√7/7, −√7/7]"), std::string::npos) << rationalized.out;
+}
+
+// Every user error: one "qtutor: error:" line (plus the input and a caret for
+// parse errors), exit status 2, nothing on stdout.
+TEST(SolveCommand, ImpossibleProblemsAreOneClearLine) {
+    struct Case {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    const std::vector<Case> cases = {
+        {{"inverse", "[0,0,0,0]"}, "no inverse"},
+        {{"normalize", "[0,0,0,0]"}, "normalized"},
+        {{"rotation", "(0,0,0)", "90"}, "axis"},
+        {{"exp", "(0,0,0)", "90"}, "axis"},
+        {{"frobnicate", "[1,2,3,4]"}, "unknown kind 'frobnicate'"},
+        {{"product", "[1,2,3,4]"}, "product takes 2 operands"},
+        {{"norm", "[1,2,3,4]", "--bogus"}, "unknown option '--bogus'"},
+        {{"norm", "[1,2,3,4]", "--format", "pdf"}, "--format"},
+        {{"angle", "[0,0,0,0]", "[1,0,0,0]"}, "zero"},
+    };
+    for (const auto& c : cases) {
+        const auto r = solve(c.args);
+        EXPECT_EQ(r.status, 2) << c.args[0];
+        EXPECT_EQ(r.out, "") << c.args[0];
+        EXPECT_EQ(count_lines(r.err), 1) << r.err;
+        EXPECT_TRUE(r.err.starts_with("qtutor: error: ")) << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    }
+}
+
+TEST(SolveCommand, MalformedInputShowsWhere) {
+    const auto r = solve({"norm", "[1,2,3"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err,
+              "qtutor: error: operand 1 (Q): expected ']' to close the quaternion\n"
+              "  [1,2,3\n"
+              "        ^\n");
+    const auto wide = solve({"norm", "[√2,−1,x,3]"});
+    EXPECT_EQ(wide.status, 2);
+    // The caret counts characters, not bytes: it stands under the x.
+    EXPECT_NE(wide.err.find("  [√2,−1,x,3]\n         ^\n"), std::string::npos) << wide.err;
+}
+
+TEST(SolveCommand, NumbersBeyondTheExactRangeAreRefused) {
+    const auto literal = solve({"norm", "[99999999999999999999,0,0,0]"});
+    EXPECT_EQ(literal.status, 2);
+    EXPECT_NE(literal.err.find("too large"), std::string::npos) << literal.err;
+    // Fits as input, overflows while squaring: refused, never wrapped.
+    const auto computed = solve({"norm", "[4000000000,4000000000,0,0]"});
+    EXPECT_EQ(computed.status, 2);
+    EXPECT_NE(computed.err.find("too large"), std::string::npos) << computed.err;
+    EXPECT_EQ(computed.out, "");
+}

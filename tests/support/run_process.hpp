@@ -1,0 +1,20 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace qtutor::testing {
+
+// What a finished child process left: its exit status and what it printed.
+struct ProcessResult {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+// Runs the program with the arguments (no shell), optionally feeding `input`
+// on its standard input, and waits for it.
+ProcessResult run_process(const std::string& program, const std::vector<std::string>& arguments,
+                          const std::string& input = {});
+
+} // namespace qtutor::testing
