@@ -15,6 +15,10 @@ option(QTUTOR_WERROR "Treat warnings as errors" OFF)
 # Every target of ours links this to get the same warnings.
 add_library(qtutor_warnings INTERFACE)
 target_compile_options(qtutor_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports std::string copies as overlapping at -O2 (GCC bug 105329): a false positive.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(qtutor_warnings INTERFACE -Wno-restrict)
+endif()
 if(QTUTOR_WERROR)
   target_compile_options(qtutor_warnings INTERFACE -Werror)
 endif()
