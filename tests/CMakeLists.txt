@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(valijson REQUIRED)
 include(GoogleTest)
 
 # One executable per layer.
@@ -42,13 +43,34 @@ gtest_discover_tests(test_content DISCOVERY_TIMEOUT 60)
 
 # The command line as users run it: the real binary, in a child process.
 set(QTUTOR_TEST_CLI_SOURCES
+  cli/test_chapter_golden.cpp
   cli/test_output_files.cpp
+  cli/test_sheet_command.cpp
   cli/test_solve_command.cpp
   support/run_process.cpp
 )
 add_executable(test_cli ${QTUTOR_TEST_CLI_SOURCES})
 target_include_directories(test_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_definitions(test_cli PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\"")
-target_link_libraries(test_cli PRIVATE qtutor_cli GTest::gtest_main qtutor_warnings)
+target_compile_definitions(test_cli PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\""
+                                           "QTUTOR_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\""
+                                           "QTUTOR_SCHEMA_DIR=\"${PROJECT_SOURCE_DIR}/schemas\"")
+target_link_libraries(test_cli PRIVATE qtutor_cli valijson GTest::gtest_main qtutor_warnings)
 add_dependencies(test_cli qtutor)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
+
+# The documents of a sheet: prompts, worksheets and answer keys in Markdown and
+# LaTeX (compiled with pdflatex when it is installed), the JSON answer key
+# against its schema.
+find_package(valijson REQUIRED)
+set(QTUTOR_TEST_DOCUMENTS_SOURCES
+  render/test_answer_key_json.cpp
+  render/test_prompt_renderer.cpp
+  render/test_sheet_documents.cpp
+  support/latex_compile.cpp
+  support/run_process.cpp
+)
+add_executable(test_documents ${QTUTOR_TEST_DOCUMENTS_SOURCES})
+target_include_directories(test_documents PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(test_documents PRIVATE "QTUTOR_SCHEMA_DIR=\"${PROJECT_SOURCE_DIR}/schemas\"")
+target_link_libraries(test_documents PRIVATE qtutor_render valijson GTest::gtest_main qtutor_warnings)
+gtest_discover_tests(test_documents DISCOVERY_TIMEOUT 60)

@@ -197,7 +197,8 @@ TEST(RenderJson, ShapeOfAQuaternionAnswerAndNestedSteps) {
     EXPECT_EQ(j["section"], "5.c");
     EXPECT_EQ(j["title"], "Product of two quaternions");
     EXPECT_EQ(j["given"]["text"], "q₁ = [2, 1, 0, 1], q₂ = [3, 1, 2, 1]");
-    EXPECT_EQ(j["given"]["latex"], "q_{1} = \\allowbreak [2, 1, 0, 1], \\allowbreak q_{2} = \\allowbreak [3, 1, 2, 1]");
+    // JSON readers typeset LaTeX themselves: no line-break hints.
+    EXPECT_EQ(j["given"]["latex"], "q_{1} = [2, 1, 0, 1], q_{2} = [3, 1, 2, 1]");
     EXPECT_EQ(j["given"]["ascii"], "q_1 = [2, 1, 0, 1], q_2 = [3, 1, 2, 1]");
     ASSERT_EQ(j["steps"].size(), 2u);
     EXPECT_EQ(j["steps"][0]["phrase_key"], "t.formula");
@@ -222,7 +223,7 @@ TEST(RenderJson, ApproximateAngleAndStepsWithoutMath) {
     EXPECT_NEAR(j["answer"]["value"].get<double>(), 65.905157447889, 1e-9);
     EXPECT_EQ(j["answer"]["exact"], "65.91");
     EXPECT_EQ(j["answer"]["approximate"], true);
-    EXPECT_EQ(j["answer"]["latex"], "\\theta \\approx \\allowbreak 65.91^{\\circ}");
+    EXPECT_EQ(j["answer"]["latex"], "\\theta \\approx 65.91^{\\circ}");
     EXPECT_EQ(j["given"]["text"], nullptr);
     EXPECT_EQ(j["steps"][1]["text"], nullptr);
     EXPECT_EQ(j["steps"][1]["phrase"], "Put the pieces together");

@@ -1,4 +1,4 @@
-# render: printers of the expression tree and document renderers. Adds fmt and nlohmann-json.
+# render: printers of the expression tree and document renderers. Adds fmt, nlohmann-json and kainjow mustache.
 set(QTUTOR_RENDER_SOURCES
   phrase_catalog.cpp
   file_name.cpp
@@ -16,7 +16,13 @@ set(QTUTOR_RENDER_SOURCES
   phrase_source.cpp
   text_renderer.cpp
   text_width.cpp
+  prompt_renderer.cpp
+  template_set.cpp
+  sheet_documents.cpp
+  answer_key_json.cpp
 )
 
 add_library(qtutor_render STATIC ${QTUTOR_RENDER_SOURCES})
-target_link_libraries(qtutor_render PUBLIC qtutor_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE qtutor_content qtutor_warnings)
+target_link_libraries(qtutor_render PUBLIC qtutor_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE qtutor_content qtutor_templates KainjowMustache::KainjowMustache qtutor_warnings)
+# The answer key names the program that wrote it.
+target_compile_definitions(qtutor_render PRIVATE "QTUTOR_VERSION=\"${PROJECT_VERSION}\"")

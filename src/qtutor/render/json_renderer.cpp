@@ -16,7 +16,10 @@ using nlohmann::json;
 
 class JsonRenderer {
 public:
-    JsonRenderer(const PrintOptions& options, const PhraseSource& phrases) : m_options(options), m_phrases(phrases) {}
+    // JSON readers typeset the LaTeX themselves: no \allowbreak hints in it.
+    JsonRenderer(const PrintOptions& options, const PhraseSource& phrases) : m_options(options), m_phrases(phrases) {
+        m_options.latex_breaks = false;
+    }
 
     json render(const Solution& solution) const {
         const KindInfo& info = kind_info(solution.problem.kind);
@@ -99,7 +102,7 @@ private:
         return out;
     }
 
-    const PrintOptions& m_options;
+    PrintOptions m_options;
     const PhraseSource& m_phrases;
 };
 

@@ -19,6 +19,19 @@ public:
         const KindInfo& info = kind_info(solution.problem.kind);
         m_out = fmt::format("## {} (section {})\n\n", markdown_inline_text(solution_title(solution, m_phrases)), info.section);
         if (solution.given) m_out += "**Given:** " + math(solution.given) + "\n\n";
+        body(solution);
+        return m_out;
+    }
+
+    std::string fragment(const Solution& solution) {
+        m_out.clear();
+        body(solution);
+        return m_out;
+    }
+
+private:
+    // The steps, the answer and the notes.
+    void body(const Solution& solution) {
         for (std::size_t i = 0; i < solution.steps.size(); ++i) step(solution.steps[i], fmt::format("{}.", i + 1), 0, true);
         if (!solution.steps.empty()) m_out += "\n";
         m_out += "**Answer:** " + math(answer_expression(solution.answer)) + "\n";
@@ -26,10 +39,8 @@ public:
             m_out += "\n";
             step(note, "**Note:**", 0, false);
         }
-        return m_out;
     }
 
-private:
     std::string math(const Expr& e) const { return "$" + print(e, Syntax::Latex, m_options) + "$"; }
 
     // A list item (or a paragraph for a note): the phrase, a hard line break
@@ -80,6 +91,10 @@ std::string markdown_inline_text(std::string_view text) {
 
 std::string render_markdown(const Solution& solution, const PrintOptions& options, const PhraseSource& phrases) {
     return MarkdownRenderer(options, phrases).render(solution);
+}
+
+std::string render_markdown_fragment(const Solution& solution, const PrintOptions& options, const PhraseSource& phrases) {
+    return MarkdownRenderer(options, phrases).fragment(solution);
 }
 
 } // namespace qtutor

@@ -16,6 +16,12 @@ namespace qtutor {
 std::string render_markdown(const Solution& solution, const PrintOptions& options = {},
                             const PhraseSource& phrases = catalog_phrase);
 
+// The steps, "**Answer:**" and the notes of render_markdown, without its title
+// and given data: for embedding under an exercise whose prompt states them.
+// Throws like render_markdown.
+std::string render_markdown_fragment(const Solution& solution, const PrintOptions& options = {},
+                                     const PhraseSource& phrases = catalog_phrase);
+
 // Text with the characters that would start Markdown inline syntax or an
 // HTML entity (\ ` * _ [ ] < > $ | & ~) escaped; newlines become spaces.
 std::string markdown_inline_text(std::string_view text);

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "qtutor/core/exercise.hpp"
+#include "qtutor/core/solution.hpp"
+#include "qtutor/render/expr_printer.hpp"
+#include "qtutor/render/template_set.hpp"
+
+namespace qtutor {
+
+// What the teacher puts at the top of a sheet; all of it is escaped for the
+// format it goes into. Empty fields are left out.
+struct SheetHeader {
+    std::string title;
+    std::string school;
+    std::string course;
+    std::string date;
+    int points_per_exercise = 1;
+};
+
+// One student of a roster.
+struct StudentInfo {
+    std::string id;
+    std::string name;
+};
+
+// An exercise of a sheet with its worked solution (solve(exercise.problem)).
+struct SolvedExercise {
+    Exercise exercise;
+    Solution solution;
+};
+
+// One student's version of the sheet (or the only one, without a roster).
+struct SheetVariant {
+    std::optional<StudentInfo> student;
+    std::uint64_t seed = 0;
+    std::vector<SolvedExercise> items;
+};
+
+// The two document formats a sheet is written in.
+enum class DocumentFormat { Markdown, Latex };
+
+// The worksheet of a variant (md/worksheet.mustache or tex/worksheet.mustache):
+// header, name, student id and score lines, then the exercises grouped by
+// section with the section's rule, numbered 1..n, each with its points and
+// prompt. Same inputs give the same bytes. Throws qtutor::Error for a template
+// problem or an unknown section slug, std::out_of_range for an unknown prompt.
+std::string render_worksheet(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
+                             const TemplateSet& templates, const PrintOptions& options = {});
+
+// The answer key of a variant (md/answer-key.mustache or tex/answer-key.mustache):
+// as the worksheet, with every exercise's full worked solution (the steps of
+// `qtutor solve`, the answer and the notes). Throws like render_worksheet.
+std::string render_answer_key(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
+                              const TemplateSet& templates, const PrintOptions& options = {});
+
+// One LaTeX document with the worksheets of all variants, each starting on a
+// new page with its page numbers from 1 (tex/worksheets.mustache), ready to
+// print. Throws like render_worksheet.
+std::string render_combined_worksheets(const SheetHeader& header, const std::vector<SheetVariant>& variants,
+                                       const TemplateSet& templates, const PrintOptions& options = {});
+
+// The name of the section group an item belongs to: the exercise's section
+// slug, or the section of its kind when the exercise names none.
+std::string item_section(const Exercise& exercise);
+
+} // namespace qtutor

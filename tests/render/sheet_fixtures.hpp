@@ -1,0 +1,36 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "qtutor/core/exercise_generator.hpp"
+#include "qtutor/core/generator_spec.hpp"
+#include "qtutor/core/solve.hpp"
+#include "qtutor/render/content_catalog.hpp"
+#include "qtutor/render/sheet_documents.hpp"
+
+// Sheets as `qtutor sheet` makes them: generated from a seed, every exercise
+// solved by the solver `qtutor solve` uses.
+namespace qtutor::testing {
+
+// The name the issue asks every document to survive.
+inline const std::string hostile_name = "O'Brien & Co. \\input{x} $50 #1 50% ~_^{}";
+
+inline SheetVariant make_variant(Difficulty difficulty, std::uint64_t seed, int count_per_section,
+                                 std::optional<StudentInfo> student = std::nullopt,
+                                 const std::vector<std::string>& sections = {"all"}) {
+    const GeneratorSpec& spec = generator_spec();
+    SheetVariant variant{std::move(student), seed, {}};
+    for (auto& exercise :
+         generate_exercises(resolve_sections(sections, spec), count_per_section, difficulty, spec, seed)) {
+        Solution solution = solve(exercise.problem);
+        variant.items.push_back({std::move(exercise), std::move(solution)});
+    }
+    return variant;
+}
+
+inline SheetHeader sample_header() { return SheetHeader{"Quaternions: homework 3", "Springfield High", "Math 101", "2024-05-01", 2}; }
+
+} // namespace qtutor::testing
