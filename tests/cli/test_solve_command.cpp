@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "qtutor/cli/solve_command.hpp"
 #include "qtutor/core/kind.hpp"
 #include "support/run_process.hpp"
 
@@ -101,7 +102,8 @@ TEST(SolveCommand, HelpListsEveryKindWithAnExample) {
     ASSERT_EQ(r.status, 0);
     for (const auto& info : qtutor::all_kinds()) {
         EXPECT_NE(r.out.find(std::string(info.name)), std::string::npos) << info.name;
-        EXPECT_NE(r.out.find(std::string(info.example)), std::string::npos) << info.example;
+        const std::string example = "qtutor solve " + std::string(info.name) + " " + qtutor::cli::shell_quoted_operands(info.example);
+        EXPECT_NE(r.out.find(example), std::string::npos) << example;
     }
     const auto top = run_process(qtutor_binary, {"--help"});
     EXPECT_EQ(top.status, 0);

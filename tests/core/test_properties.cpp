@@ -6,9 +6,11 @@
 #include "qtutor/core/quaternion.hpp"
 #include "qtutor/core/rotation.hpp"
 #include "qtutor/core/solve.hpp"
+#include "qtutor/core/solvers/answer.hpp"
 #include "support/random_inputs.hpp"
 
 using namespace qtutor;
+using qtutor::solvers::values_of;
 using qtutor::testing::RandomInputs;
 
 namespace {
@@ -20,22 +22,6 @@ Problem problem_of(Kind kind) {
     Problem p;
     p.kind = kind;
     return p;
-}
-
-std::vector<Number> values_of(const Quaternion& q) {
-    const auto c = q.components();
-    return {c.begin(), c.end()};
-}
-
-std::vector<Number> values_of(const Vec3& v) {
-    const auto c = v.components();
-    return {c.begin(), c.end()};
-}
-
-std::vector<Number> values_of(const Matrix3& m) {
-    std::vector<Number> values;
-    for (const auto& row : m.rows) values.insert(values.end(), row.begin(), row.end());
-    return values;
 }
 
 } // namespace

@@ -35,7 +35,7 @@ std::string temp_path(const char* what) {
 } // namespace
 
 ProcessResult run_process(const std::string& program, const std::vector<std::string>& arguments,
-                          const std::string& input) {
+                          const std::string& input, const std::vector<std::string>& environment) {
     // Files rather than pipes: no deadlock however much the child prints.
     const std::string in_path = temp_path("stdin");
     const std::string out_path = temp_path("stdout");
@@ -56,8 +56,13 @@ ProcessResult run_process(const std::string& program, const std::vector<std::str
     for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
 
+    std::vector<char*> envp;
+    for (const auto& e : environment) envp.push_back(const_cast<char*>(e.c_str()));
+    envp.push_back(nullptr);
+
     pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+    const int spawned =
+        posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environment.empty() ? environ : envp.data());
     posix_spawn_file_actions_destroy(&actions);
     if (spawned != 0) throw std::runtime_error("cannot start " + program);
 

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "qtutor/cli/error_report.hpp"
+#include "qtutor/cli/sheet_command.hpp"
 #include "qtutor/cli/solve_command.hpp"
 #include "qtutor/core/errors.hpp"
 
@@ -19,6 +20,7 @@ int run(int argc, char** argv) {
 
     int status = 0;
     setup_solve(app, &status);
+    setup_sheet(app, &status);
 
     try {
         app.parse(argc, argv);

@@ -1,5 +1,6 @@
 #include "qtutor/cli/solve_command.hpp"
 
+#include <algorithm>
 #include <memory>
 
 #include <fmt/format.h>
@@ -12,11 +13,26 @@
 
 namespace qtutor::cli {
 
+std::string shell_quoted_operands(std::string_view operands) {
+    // Brackets, parentheses and < > mean something to the shell: quote them.
+    std::string out;
+    std::size_t start = 0;
+    while (start < operands.size()) {
+        const std::size_t end = std::min(operands.find(' ', start), operands.size());
+        const std::string_view word = operands.substr(start, end - start);
+        if (!out.empty()) out += ' ';
+        const bool plain = word.find_first_of("[]()<>*|&;") == std::string_view::npos;
+        out += plain ? std::string(word) : fmt::format("\"{}\"", word);
+        start = end + 1;
+    }
+    return out;
+}
+
 std::string kinds_help() {
-    std::string text = "Kinds (chapter section, operands, example):\n";
+    std::string text = "Kinds (chapter section, operands, what it computes, an example):\n";
     for (const auto& info : all_kinds()) {
-        text += fmt::format("  {:<11} {:<5} {}\n  {:<11} {:<5}   e.g. qtutor solve {} {}\n", info.name, info.section,
-                            info.summary, "", "", info.name, info.example);
+        text += fmt::format("  {:<11} {:<4} {:<28} {}\n  {:<16} qtutor solve {} {}\n", info.name, info.section,
+                            info.usage, info.summary, "", info.name, shell_quoted_operands(info.example));
     }
     text += "Quaternions: [a,b,c,d], a+bi+cj+dk or [a,(x,y,z)]; vectors: (x,y,z) or <x,y,z>;\n"
             "numbers: 3, -1/3, 0.25, sqrt(2)/2, 2√3; angles: 90 (degrees), 90deg, pi/2, 1.2rad.";
@@ -26,7 +42,7 @@ std::string kinds_help() {
 void setup_solve(CLI::App& app, int* status) {
     auto options = std::make_shared<SolveOptions>();
     CLI::App* solve = app.add_subcommand("solve", "Solve a problem of the chapter step by step");
-    solve->add_option("kind", options->kind, "What to compute (see the list below), then its operands")->required();
+    solve->add_option("KIND", options->kind, "What to compute (see the list below), followed by its OPERANDS")->required();
     solve->add_option("-f,--format", options->format, "Output format")
         ->check(CLI::IsMember({"text", "md", "latex", "json"}))
         ->capture_default_str();

@@ -2,6 +2,7 @@
 
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -26,5 +27,9 @@ int run_solve(const SolveOptions& options, std::ostream& out);
 
 // The list of kinds with a runnable example each, for --help.
 std::string kinds_help();
+
+// The operands of an example, each quoted for the shell where it needs it:
+// `"[2,1,0,1]" 90`.
+std::string shell_quoted_operands(std::string_view operands);
 
 } // namespace qtutor::cli

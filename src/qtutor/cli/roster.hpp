@@ -1,0 +1,20 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace qtutor::cli {
+
+// One student of a class list.
+struct RosterEntry {
+    std::string id;
+    std::string name;
+};
+
+// Reads a roster CSV with the columns id and name (others ignored), in file
+// order. Throws qtutor::Error naming the file and line for a missing column,
+// an empty id, a duplicate id or an empty roster.
+std::vector<RosterEntry> read_roster(const std::filesystem::path& path);
+
+} // namespace qtutor::cli

@@ -1,0 +1,205 @@
+#include "qtutor/cli/sheet_command.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "qtutor/cli/output_files.hpp"
+#include "qtutor/cli/pdf_compiler.hpp"
+#include "qtutor/cli/progress.hpp"
+#include "qtutor/cli/roster.hpp"
+#include "qtutor/core/errors.hpp"
+#include "qtutor/core/exercise_generator.hpp"
+#include "qtutor/core/random.hpp"
+#include "qtutor/core/solve.hpp"
+#include "qtutor/render/answer_key_json.hpp"
+#include "qtutor/render/content_catalog.hpp"
+#include "qtutor/render/file_name.hpp"
+#include "qtutor/render/sheet_documents.hpp"
+#include "qtutor/render/template_set.hpp"
+
+namespace qtutor::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Formats {
+    bool markdown = false;
+    bool latex = false;
+    bool pdf = false;
+    bool json = false;
+};
+
+Formats parse_formats(const std::vector<std::string>& names) {
+    Formats f;
+    for (const auto& name : names) {
+        if (name == "md") f.markdown = true;
+        else if (name == "tex") f.latex = true;
+        else if (name == "pdf") f.pdf = true;
+        else if (name == "json") f.json = true;
+        else throw Error(fmt::format("unknown format '{}' (use md, tex, pdf, json)", name));
+    }
+    return f;
+}
+
+// The variants to make: one per roster entry, or one anonymous sheet.
+struct VariantPlan {
+    std::optional<StudentInfo> student;
+    fs::path folder; // relative to the output folder; empty for the anonymous sheet
+    std::uint64_t seed;
+};
+
+std::vector<VariantPlan> plan_variants(const SheetOptions& options) {
+    if (options.students.empty()) return {VariantPlan{std::nullopt, {}, options.seed}};
+    std::vector<VariantPlan> plans;
+    std::map<std::string, std::string> id_of_folder;
+    for (auto& entry : read_roster(options.students)) {
+        const std::string folder = safe_file_name(entry.id);
+        const auto [it, inserted] = id_of_folder.emplace(folder, entry.id);
+        if (!inserted) {
+            throw Error(fmt::format("{}: student ids '{}' and '{}' would share the folder '{}'", options.students,
+                                    it->second, entry.id, folder));
+        }
+        const std::uint64_t seed = derive_seed(options.seed, entry.id);
+        plans.push_back({StudentInfo{std::move(entry.id), std::move(entry.name)}, folder, seed});
+    }
+    return plans;
+}
+
+// The files one variant gets, relative to the output folder.
+std::vector<fs::path> variant_files(const VariantPlan& plan, const Formats& formats) {
+    std::vector<fs::path> files;
+    if (formats.markdown) files.insert(files.end(), {plan.folder / "worksheet.md", plan.folder / "answer-key.md"});
+    if (formats.latex) files.insert(files.end(), {plan.folder / "worksheet.tex", plan.folder / "answer-key.tex"});
+    if (formats.pdf) files.insert(files.end(), {plan.folder / "worksheet.pdf", plan.folder / "answer-key.pdf"});
+    return files;
+}
+
+} // namespace
+
+void setup_sheet(CLI::App& app, int* status) {
+    auto options = std::make_shared<SheetOptions>();
+    CLI::App* sheet = app.add_subcommand("sheet", "Make a homework sheet with its worked answer key, one variant per student");
+    sheet->add_option("--sections", options->sections,
+                      "Sections, chapter numbers or kinds, comma-separated (all, norm, 5.c, product, ...)")
+        ->delimiter(',')
+        ->capture_default_str();
+    sheet->add_option("--count", options->count, "Exercises per section")->check(CLI::Range(1, 50))->capture_default_str();
+    sheet->add_option("--seed", options->seed, "Seed: the same seed gives the same sheet")->capture_default_str();
+    sheet->add_option("--difficulty", options->difficulty, "easy, medium or hard")
+        ->check(CLI::IsMember({"easy", "medium", "hard"}))
+        ->capture_default_str();
+    sheet->add_option("--title", options->title, "Title of the sheet")->capture_default_str();
+    sheet->add_option("--school", options->school, "School, printed in the header");
+    sheet->add_option("--course", options->course, "Course, printed in the header");
+    sheet->add_option("--date", options->date, "Date, printed in the header");
+    sheet->add_option("--points", options->points, "Points per exercise")->check(CLI::Range(1, 100))->capture_default_str();
+    sheet->add_option("--students", options->students, "Roster CSV with columns id,name: one variant per student");
+    sheet->add_option("--formats", options->formats, "Output formats: md, tex, pdf, json")
+        ->delimiter(',')
+        ->capture_default_str();
+    sheet->add_option("--out", options->out, "Output folder")->capture_default_str();
+    sheet->add_option("--templates", options->templates, "Folder with templates overriding the built-in ones");
+    sheet->add_flag("--force", options->force, "Overwrite files that exist already");
+    sheet->add_flag("--rationalize", options->rationalize, "Write 1/√7 as √7/7 in the answer keys");
+    sheet->add_flag("-q,--quiet", options->quiet, "No progress line");
+    sheet->callback([options, status] { *status = run_sheet(*options); });
+}
+
+int run_sheet(const SheetOptions& options) {
+    const Formats formats = parse_formats(options.formats);
+    const GeneratorSpec& spec = generator_spec();
+    const std::vector<std::string> sections = resolve_sections(options.sections, spec);
+    const Difficulty difficulty = *difficulty_from_name(options.difficulty);
+    const TemplateSet templates =
+        options.templates.empty() ? TemplateSet::built_in() : TemplateSet::from_directory(options.templates);
+    std::optional<fs::path> pdflatex;
+    if (formats.pdf) {
+        pdflatex = find_pdflatex();
+        if (!pdflatex) {
+            throw Error("pdf needs pdflatex, which is not installed (scripts/install-deps --pdf installs TeX Live), "
+                        "or leave pdf out of --formats");
+        }
+    }
+    const std::vector<VariantPlan> plans = plan_variants(options);
+    const bool with_roster = !options.students.empty();
+
+    OutputFiles out(options.out, options.force);
+    std::vector<fs::path> planned;
+    for (const auto& plan : plans) {
+        const auto files = variant_files(plan, formats);
+        planned.insert(planned.end(), files.begin(), files.end());
+    }
+    if (formats.json) planned.push_back("answer-key.json");
+    if (formats.pdf && with_roster) planned.push_back("worksheets.pdf");
+    out.refuse_existing(planned); // before any work: nothing is lost
+
+    SheetHeader header{options.title, options.school, options.course, options.date, options.points};
+    PrintOptions print_options;
+    print_options.rationalize = options.rationalize;
+
+    std::optional<std::ofstream> json_file;
+    std::optional<AnswerKeyWriter> key;
+    if (formats.json) {
+        json_file.emplace(out.staged_path("answer-key.json"), std::ios::binary);
+        key.emplace(*json_file,
+                    SheetInfo{header, options.seed, options.difficulty, sections, options.count}, print_options);
+    }
+
+    Progress progress(plans.size(), options.quiet);
+    std::vector<SheetVariant> for_combined_pdf;
+    for (const auto& plan : plans) {
+        SheetVariant variant{plan.student, plan.seed, {}};
+        for (auto& exercise : generate_exercises(sections, options.count, difficulty, spec, plan.seed)) {
+            Solution solution = solve(exercise.problem);
+            variant.items.push_back({std::move(exercise), std::move(solution)});
+        }
+        if (formats.markdown) {
+            out.write(plan.folder / "worksheet.md",
+                      render_worksheet(header, variant, DocumentFormat::Markdown, templates, print_options));
+            out.write(plan.folder / "answer-key.md",
+                      render_answer_key(header, variant, DocumentFormat::Markdown, templates, print_options));
+        }
+        if (formats.latex || formats.pdf) {
+            const std::string worksheet = render_worksheet(header, variant, DocumentFormat::Latex, templates, print_options);
+            const std::string answer_key =
+                render_answer_key(header, variant, DocumentFormat::Latex, templates, print_options);
+            if (formats.latex) {
+                out.write(plan.folder / "worksheet.tex", worksheet);
+                out.write(plan.folder / "answer-key.tex", answer_key);
+            }
+            if (formats.pdf) {
+                compile_pdf(*pdflatex, worksheet, out.staged_path(plan.folder / "worksheet.pdf"));
+                out.adopt(plan.folder / "worksheet.pdf");
+                compile_pdf(*pdflatex, answer_key, out.staged_path(plan.folder / "answer-key.pdf"));
+                out.adopt(plan.folder / "answer-key.pdf");
+            }
+        }
+        if (key) key->add(variant);
+        if (formats.pdf && with_roster) for_combined_pdf.push_back(std::move(variant));
+        progress.advance(plan.student ? plan.student->id : "sheet");
+    }
+    if (formats.pdf && with_roster) {
+        compile_pdf(*pdflatex, render_combined_worksheets(header, for_combined_pdf, templates, print_options),
+                    out.staged_path("worksheets.pdf"));
+        out.adopt("worksheets.pdf");
+    }
+    if (key) {
+        key->finish();
+        json_file->close();
+        if (!*json_file) throw Error("cannot write answer-key.json");
+        out.adopt("answer-key.json");
+    }
+    out.commit();
+    progress.done(fmt::format("wrote {} file(s) to {}", planned.size(), options.out));
+    return 0;
+}
+
+} // namespace qtutor::cli

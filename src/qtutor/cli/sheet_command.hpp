@@ -1,0 +1,38 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace qtutor::cli {
+
+// `qtutor sheet`: a homework sheet with its answer keys, one variant per student.
+struct SheetOptions {
+    std::vector<std::string> sections{"all"};
+    int count = 2;
+    std::uint64_t seed = 1;
+    std::string difficulty = "medium";
+    std::string title = "Quaternions: homework";
+    std::string school;
+    std::string course;
+    std::string date;
+    int points = 1;
+    std::string students; // roster CSV; empty for one anonymous sheet
+    std::vector<std::string> formats{"md", "tex", "json"};
+    std::string out = "sheet";
+    std::string templates; // folder of templates overriding the built-in ones
+    bool force = false;
+    bool rationalize = false;
+    bool quiet = false;
+};
+
+// Adds the `sheet` subcommand to app; when chosen, runs it and stores its exit status in *status.
+void setup_sheet(CLI::App& app, int* status);
+
+// Generates, solves, renders and writes the sheet; all files or none. Throws
+// qtutor::Error for bad options, rosters, templates, or a failed pdflatex.
+int run_sheet(const SheetOptions& options);
+
+} // namespace qtutor::cli

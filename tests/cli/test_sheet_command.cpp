@@ -1,0 +1,242 @@
+// `qtutor sheet` as a teacher runs it: the real binary, the files it writes.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validator.hpp>
+
+#include "qtutor/core/kind.hpp"
+#include "support/run_process.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using qtutor::testing::ProcessResult;
+using qtutor::testing::run_process;
+
+namespace {
+
+const std::string hostile_name = R"(O'Brien & Co. \input{x} $50 #1 50% ~_^{})";
+
+fs::path fresh_folder(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("qtutor-sheet-test-" + name);
+    fs::remove_all(dir);
+    return dir;
+}
+
+std::string read_file(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+ProcessResult sheet(std::vector<std::string> args, const std::vector<std::string>& environment = {}) {
+    args.insert(args.begin(), "sheet");
+    args.push_back("--quiet");
+    return run_process(QTUTOR_BINARY, args, {}, environment);
+}
+
+// Every file below the folder, by relative path, with its content.
+std::map<std::string, std::string> tree(const fs::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read_file(e.path());
+    }
+    return files;
+}
+
+fs::path write_roster(const std::string& name, const std::string& text) {
+    const fs::path p = fs::temp_directory_path() / ("qtutor-roster-" + name + ".csv");
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+}
+
+bool have_program(const std::string& name) {
+    return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+} // namespace
+
+TEST(SheetCommand, WritesTheFilesOfOneSheet) {
+    const fs::path out = fresh_folder("one");
+    const auto r = sheet({"--out", out.string(), "--seed", "7"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto files = tree(out);
+    std::set<std::string> names;
+    for (const auto& [name, text] : files) names.insert(name);
+    EXPECT_EQ(names, (std::set<std::string>{"answer-key.json", "answer-key.md", "answer-key.tex", "worksheet.md",
+                                            "worksheet.tex"}));
+}
+
+TEST(SheetCommand, SameSeedGivesByteIdenticalFiles) {
+    const fs::path a = fresh_folder("same-a");
+    const fs::path b = fresh_folder("same-b");
+    const fs::path roster = write_roster("same", "id,name\ns1,Ana\ns2,Wei\n");
+    ASSERT_EQ(sheet({"--out", a.string(), "--seed", "42", "--students", roster.string()}).status, 0);
+    ASSERT_EQ(sheet({"--out", b.string(), "--seed", "42", "--students", roster.string()}).status, 0);
+    const auto ta = tree(a);
+    ASSERT_EQ(ta.size(), 9U); // 2 students × 4 documents + the JSON key
+    EXPECT_EQ(ta, tree(b));
+}
+
+TEST(SheetCommand, SeedsAndStudentsGetDifferentExercises) {
+    const fs::path a = fresh_folder("seed-a");
+    const fs::path b = fresh_folder("seed-b");
+    const fs::path roster = write_roster("differ", "id,name\ns1,Ana\ns2,Wei\n");
+    ASSERT_EQ(sheet({"--out", a.string(), "--seed", "1", "--students", roster.string()}).status, 0);
+    ASSERT_EQ(sheet({"--out", b.string(), "--seed", "2", "--students", roster.string()}).status, 0);
+    EXPECT_NE(read_file(a / "s1/worksheet.md"), read_file(b / "s1/worksheet.md"));
+    EXPECT_NE(read_file(a / "s1/worksheet.md"), read_file(a / "s2/worksheet.md"));
+    const json key = json::parse(read_file(a / "answer-key.json"));
+    ASSERT_EQ(key["variants"].size(), 2U);
+    EXPECT_NE(key["variants"][0]["items"][0]["parameters"], key["variants"][1]["items"][0]["parameters"]);
+}
+
+TEST(SheetCommand, AllSectionsCoverEveryKind) {
+    const fs::path out = fresh_folder("kinds");
+    ASSERT_EQ(sheet({"--out", out.string(), "--sections", "all", "--count", "2", "--formats", "json"}).status, 0);
+    const json key = json::parse(read_file(out / "answer-key.json"));
+    std::set<std::string> kinds;
+    for (const auto& item : key["variants"][0]["items"]) kinds.insert(item["kind"].get<std::string>());
+    for (const auto& info : qtutor::all_kinds()) EXPECT_TRUE(kinds.contains(std::string(info.name))) << info.name;
+}
+
+TEST(SheetCommand, AnswerKeyValidatesAgainstItsSchema) {
+    const fs::path out = fresh_folder("schema");
+    const fs::path roster = write_roster("schema", "id,name\ns1,Ana\ns2,\"" + std::string("Wei \"\"W\"\" Chen") + "\"\n");
+    ASSERT_EQ(sheet({"--out", out.string(), "--students", roster.string(), "--formats", "json", "--difficulty", "hard"})
+                  .status,
+              0);
+    const json schema_document = json::parse(read_file(fs::path(QTUTOR_SCHEMA_DIR) / "answer-key.v1.schema.json"));
+    valijson::Schema schema;
+    valijson::SchemaParser parser;
+    valijson::adapters::NlohmannJsonAdapter schema_adapter(schema_document);
+    parser.populateSchema(schema_adapter, schema);
+    const json key = json::parse(read_file(out / "answer-key.json"));
+    valijson::Validator validator;
+    valijson::ValidationResults results;
+    valijson::adapters::NlohmannJsonAdapter key_adapter(key);
+    EXPECT_TRUE(validator.validate(schema, key_adapter, &results)) << results.numErrors() << " schema errors";
+    EXPECT_EQ(key["variants"][1]["student"]["name"], "Wei \"W\" Chen");
+}
+
+// The key's answers are what `qtutor solve` says for the same operands.
+TEST(SheetCommand, EveryKeyAnswerEqualsAFreshSolve) {
+    const fs::path out = fresh_folder("fresh");
+    for (const char* difficulty : {"easy", "hard"}) {
+        ASSERT_EQ(sheet({"--out", out.string(), "--formats", "json", "--difficulty", difficulty, "--force"}).status, 0);
+        const json key = json::parse(read_file(out / "answer-key.json"));
+        for (const auto& item : key["variants"][0]["items"]) {
+            std::vector<std::string> args{"solve", item["kind"].get<std::string>()};
+            for (const auto& operand : item["parameters"]["operands"]) args.push_back(operand.get<std::string>());
+            args.insert(args.end(), {"--format", "json"});
+            const auto r = run_process(QTUTOR_BINARY, args);
+            ASSERT_EQ(r.status, 0) << item["id"] << ": " << r.err;
+            const json fresh = json::parse(r.out);
+            EXPECT_EQ(fresh["answer"]["exact"], item["answer"]["exact"]) << item["id"];
+            EXPECT_EQ(fresh["answer"]["value"], item["answer"]["value"]) << item["id"];
+            EXPECT_EQ(fresh["steps"], item["steps"]) << item["id"];
+        }
+    }
+}
+
+TEST(SheetCommand, HostileNamesComeOutAsWritten) {
+    const fs::path out = fresh_folder("hostile");
+    const fs::path roster = write_roster("hostile", "id,name\n\"../x y\",\"" + hostile_name + "\"\n");
+    std::vector<std::string> args{"--out", out.string(), "--students", roster.string(), "--title", hostile_name,
+                                  "--sections", "norm,product", "--count", "1"};
+    const bool pdf = have_program("pdflatex");
+    if (pdf) args.insert(args.end(), {"--formats", "md,tex,pdf,json"});
+    const auto r = sheet(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    // The id became a safe folder name inside the output folder.
+    ASSERT_TRUE(fs::exists(out / ".._x_y/worksheet.tex") || fs::exists(out / "_.._x_y/worksheet.tex"))
+        << "folders: " << [&] {
+               std::string s;
+               for (const auto& e : fs::directory_iterator(out)) s += e.path().filename().string() + " ";
+               return s;
+           }();
+    const fs::path folder = fs::exists(out / "_.._x_y") ? out / "_.._x_y" : out / ".._x_y";
+    const std::string tex = read_file(folder / "worksheet.tex");
+    EXPECT_EQ(tex.find("\\input{x}"), std::string::npos) << "an unescaped \\input survived";
+    EXPECT_NE(tex.find("\\textbackslash{}input\\{x\\}"), std::string::npos);
+    EXPECT_NE(tex.find("\\$50 \\#1 50\\%"), std::string::npos);
+    const std::string md = read_file(folder / "worksheet.md");
+    EXPECT_NE(md.find("\\\\input{x} \\$50"), std::string::npos) << md.substr(0, 400);
+    EXPECT_NE(md.find("\\_"), std::string::npos);
+    if (pdf) {
+        EXPECT_TRUE(fs::exists(folder / "worksheet.pdf"));
+        EXPECT_TRUE(fs::exists(out / "worksheets.pdf"));
+        if (have_program("pdftotext")) {
+            const auto text = run_process("/usr/bin/pdftotext", {(folder / "worksheet.pdf").string(), "-"});
+            EXPECT_NE(text.out.find(hostile_name), std::string::npos)
+                << text.out.substr(0, 600);
+        }
+    }
+}
+
+TEST(SheetCommand, MalformedRostersNameTheLineAndWriteNothing) {
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"id,nom\ns1,Ana\n", "name"},
+        {"id,name\ns1,Ana\n,Wei\n", ":3: empty student id"},
+        {"id,name\ns1,Ana\ns2,Wei\ns1,Zoë\n", ":4: duplicate student id 's1' (first on line 2)"},
+        {"id,name\n", "no students"},
+    };
+    int n = 0;
+    for (const auto& [text, message] : cases) {
+        const fs::path out = fresh_folder("bad-roster");
+        const fs::path roster = write_roster("bad" + std::to_string(n++), text);
+        const auto r = sheet({"--out", out.string(), "--students", roster.string()});
+        EXPECT_EQ(r.status, 2) << text;
+        EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+        EXPECT_TRUE(r.err.starts_with("qtutor: error: ")) << r.err;
+        EXPECT_FALSE(fs::exists(out) && !fs::is_empty(out)) << "files were written for a bad roster";
+    }
+}
+
+TEST(SheetCommand, ExistingFilesAreKeptUnlessForced) {
+    const fs::path out = fresh_folder("keep");
+    fs::create_directories(out);
+    std::ofstream(out / "worksheet.md") << "the teacher's own notes";
+    const auto kept = sheet({"--out", out.string()});
+    EXPECT_EQ(kept.status, 2);
+    EXPECT_NE(kept.err.find("exists already (use --force to overwrite)"), std::string::npos) << kept.err;
+    EXPECT_EQ(read_file(out / "worksheet.md"), "the teacher's own notes");
+    EXPECT_FALSE(fs::exists(out / "answer-key.md")) << "nothing is half-written";
+    const auto forced = sheet({"--out", out.string(), "--force"});
+    EXPECT_EQ(forced.status, 0) << forced.err;
+    EXPECT_NE(read_file(out / "worksheet.md"), "the teacher's own notes");
+}
+
+TEST(SheetCommand, PdfWithoutTexIsAClearMessage) {
+    const fs::path out = fresh_folder("no-tex");
+    // A PATH with no pdflatex on it.
+    const auto r = sheet({"--out", out.string(), "--formats", "md,pdf"}, {"PATH=/nonexistent"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("pdflatex"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out / "worksheet.md"));
+}
+
+TEST(SheetCommand, BadOptionsAreOneLine) {
+    const fs::path out = fresh_folder("bad-options");
+    for (const auto& args : std::vector<std::vector<std::string>>{
+             {"--sections", "norm,frobnicate"}, {"--formats", "md,docx"}, {"--difficulty", "brutal"},
+             {"--count", "0"}, {"--templates", "/nonexistent-templates"}, {"--students", "/nonexistent.csv"}}) {
+        std::vector<std::string> with_out = args;
+        with_out.insert(with_out.end(), {"--out", out.string()});
+        const auto r = sheet(with_out);
+        EXPECT_EQ(r.status, 2) << args[0];
+        EXPECT_TRUE(r.err.starts_with("qtutor: error: ")) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    }
+}
