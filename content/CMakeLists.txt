@@ -1,6 +1,7 @@
 # The chapter as data, compiled into the program so that qtutor runs from
 # anywhere without its source tree.
 set(QTUTOR_CONTENT_FILES
+  mistakes.json
   phrases.json
   sections.json
 )

@@ -20,7 +20,12 @@ set(QTUTOR_TEST_CORE_GENERATOR_SOURCES
   core/test_generators.cpp
   core/test_random.cpp
 )
-add_executable(test_core ${QTUTOR_TEST_CORE_SOURCES} ${QTUTOR_TEST_CORE_SOLVER_SOURCES} ${QTUTOR_TEST_CORE_INPUT_SOURCES} ${QTUTOR_TEST_CORE_GENERATOR_SOURCES})
+set(QTUTOR_TEST_CORE_CHECKING_SOURCES
+  core/test_answer_checker.cpp
+  core/test_answer_reader.cpp
+  core/test_mistakes.cpp
+)
+add_executable(test_core ${QTUTOR_TEST_CORE_SOURCES} ${QTUTOR_TEST_CORE_SOLVER_SOURCES} ${QTUTOR_TEST_CORE_INPUT_SOURCES} ${QTUTOR_TEST_CORE_GENERATOR_SOURCES} ${QTUTOR_TEST_CORE_CHECKING_SOURCES})
 target_include_directories(test_core PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_core PRIVATE qtutor_core Eigen3::Eigen GTest::gtest_main qtutor_warnings)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)

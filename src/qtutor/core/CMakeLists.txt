@@ -48,7 +48,13 @@ set(QTUTOR_CORE_GENERATOR_SOURCES
   generators/section_selection.cpp
 )
 
-add_library(qtutor_core STATIC ${QTUTOR_CORE_NUMBER_SOURCES} ${QTUTOR_CORE_SOLVER_SOURCES} ${QTUTOR_CORE_INPUT_SOURCES} ${QTUTOR_CORE_GENERATOR_SOURCES})
+set(QTUTOR_CORE_CHECKING_SOURCES
+  answer_checker.cpp
+  answer_reader.cpp
+  mistakes.cpp
+)
+
+add_library(qtutor_core STATIC ${QTUTOR_CORE_NUMBER_SOURCES} ${QTUTOR_CORE_SOLVER_SOURCES} ${QTUTOR_CORE_INPUT_SOURCES} ${QTUTOR_CORE_GENERATOR_SOURCES} ${QTUTOR_CORE_CHECKING_SOURCES})
 target_include_directories(qtutor_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_compile_features(qtutor_core PUBLIC cxx_std_20)
 target_link_libraries(qtutor_core PRIVATE qtutor_warnings)

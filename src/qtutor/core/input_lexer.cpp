@@ -49,8 +49,8 @@ constexpr std::array<Spelling, 9> latex_symbols{{
     {"rangle", TokenKind::RightAngle},
 }};
 
-// LaTeX commands the parser reads itself (fractions, unit vectors).
-constexpr std::array<std::string_view, 5> latex_commands{{"frac", "dfrac", "tfrac", "vec", "mathbf"}};
+// LaTeX commands the parser reads itself (fractions, unit vectors, matrix environments).
+constexpr std::array<std::string_view, 7> latex_commands{{"frac", "dfrac", "tfrac", "vec", "mathbf", "begin", "end"}};
 
 // The byte length of the UTF-8 sequence that starts with `lead`, or 0 if no sequence starts so.
 std::size_t utf8_length(unsigned char lead) {
@@ -144,6 +144,10 @@ private:
                 m_pos = end + 1;
                 return;
             }
+            if (end < m_text.size() && m_text[end] == '\\') {
+                push(TokenKind::RowBreak, begin, end + 1);
+                return;
+            }
             unexpected_character();
         }
         if (name == "left" || name == "right") {
@@ -207,6 +211,7 @@ private:
         case '<': kind = TokenKind::LeftAngle; break;
         case '>': kind = TokenKind::RightAngle; break;
         case ',': kind = TokenKind::Comma; break;
+        case '&': kind = TokenKind::Ampersand; break;
         default: return false;
         }
         push(kind, m_pos, m_pos + 1);

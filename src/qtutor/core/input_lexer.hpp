@@ -29,6 +29,8 @@ enum class TokenKind {
     LeftAngle,    // < ⟨
     RightAngle,   // > ⟩
     Comma,        // ,
+    Ampersand,    // & (a column break in a LaTeX matrix)
+    RowBreak,     // \\ (a row break in a LaTeX matrix)
     End,          // end of input; begin = end = the input's size
 };
 
@@ -43,6 +45,7 @@ struct Token {
 
 // Splits text into tokens, skipping white space (including no-break space and
 // LaTeX spacing such as \, and \left / \right), and appends an End token.
+// LaTeX commands read by the parser (\frac, \vec, \begin, ...) become Command tokens.
 // Throws InputError at the first character that starts no token.
 std::vector<Token> tokenize(std::string_view text);
 

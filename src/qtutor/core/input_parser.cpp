@@ -35,15 +35,21 @@ enum class Mode {
     Number,     // exact numbers only
     Quaternion, // numbers and the units i, j, k
     Angle,      // numbers and π
+    Answer,     // numbers, i, j, k and π: what a student may write (parse_written_answer)
 };
 
-// A partial result: w + x i + y j + z k (only w outside quaternion mode),
-// times π^pi_power (only in angle mode).
+// A partial result: w + x i + y j + z k (only w outside quaternion and answer mode),
+// times π^pi_power (only in angle and answer mode).
 struct Value {
     std::array<Exact, 4> parts{};
     bool has_unit = false;
     int pi_power = 0;
     std::size_t pi_position = 0; // where π first appeared, for errors about it
+    // What answer checking needs to know of how each part was written: how many
+    // terms wrote it, and its digits when that was one number literal (0.707, 0.707i).
+    std::array<int, 4> terms{};
+    std::array<std::optional<LiteralDigits>, 4> literals{};
+    bool bare_unit = false; // just i, j or k, so a factor next to it is that part's coefficient
 
     bool is_zero() const {
         return std::all_of(parts.begin(), parts.end(), [](const Exact& p) { return p.is_zero(); });
@@ -52,7 +58,34 @@ struct Value {
 
 Value negate(Value v) {
     for (auto& p : v.parts) p = -p;
+    v.bare_unit = false;
     return v;
+}
+
+// The parts a value writes, once each, with no literal digits: the result of an
+// operation other than a sign, which no longer shows the digits of its operands.
+void forget_digits(Value& v) {
+    for (std::size_t i = 0; i < 4; ++i) {
+        if (v.terms[i] > 0) v.terms[i] = 1;
+        v.literals[i].reset();
+    }
+    v.bare_unit = false;
+}
+
+// The digits of a number literal as written: 0.0500 has 3 significant figures and 4 places.
+LiteralDigits digits_of(std::string_view text) {
+    LiteralDigits d;
+    const std::size_t dot = text.find('.');
+    d.decimal = dot != std::string_view::npos;
+    d.decimal_places = d.decimal ? static_cast<int>(text.size() - dot - 1) : 0;
+    bool leading = true;
+    for (const char c : text) {
+        if (c == '.') continue;
+        if (leading && c == '0') continue;
+        leading = false;
+        ++d.significant_figures;
+    }
+    return d;
 }
 
 bool equals_ignoring_case(std::string_view a, std::string_view b) {
@@ -153,6 +186,25 @@ public:
         return *angle;
     }
 
+    WrittenAnswer written_answer() {
+        expect_input("an answer");
+        m_mode = Mode::Answer;
+        WrittenAnswer answer;
+        answer.item = written_item();
+        const Token& marker = peek();
+        if (marker.kind == TokenKind::Degree || is_any_word(marker, {"deg", "degree", "degrees"})) {
+            answer.unit = WrittenAngleUnit::Degrees;
+        } else if (is_any_word(marker, {"rad", "radian", "radians"})) {
+            answer.unit = WrittenAngleUnit::Radians;
+        }
+        if (answer.unit != WrittenAngleUnit::None) {
+            answer.unit_position = marker.begin;
+            advance();
+        }
+        expect_end("the answer");
+        return answer;
+    }
+
 private:
     // ---- tokens ----
 
@@ -161,7 +213,10 @@ private:
 
     const Token& advance() {
         const Token& t = m_tokens[m_index];
-        if (t.kind != TokenKind::End) ++m_index;
+        if (t.kind != TokenKind::End) {
+            ++m_index;
+            m_last_end = t.end;
+        }
         return t;
     }
 
@@ -202,6 +257,8 @@ private:
         fail("expected a number, found '" + std::string(m_text.substr(t.begin, t.end - t.begin)) + "'", t.begin);
     }
 
+    bool units_allowed() const { return m_mode == Mode::Quaternion || m_mode == Mode::Answer; }
+
     bool starts_unit() const {
         const Token& t = peek();
         return unit_index(t).has_value() ||
@@ -240,6 +297,132 @@ private:
         return false;
     }
 
+    // ---- written answers ----
+
+    bool at_command(std::string_view name) const { return at(TokenKind::Command) && peek().text == name; }
+
+    // One item: a LaTeX matrix, a bracketed list, or a number or i j k sum.
+    WrittenItem written_item() {
+        // Lists nest through here only, so their depth is bounded here (factor() bounds the rest).
+        if (m_depth >= max_depth) fail("the expression is nested too deeply", peek().begin);
+        ++m_depth;
+        WrittenItem item;
+        if (at_command("begin")) {
+            item = environment();
+        } else if (starts_vector()) {
+            item = written_list();
+        } else {
+            item.begin = peek().begin;
+            // Each number or sum has its own units: [i, j] repeats no unit within one sum.
+            const unsigned saved_units = m_seen_units;
+            m_seen_units = 0;
+            const Value v = sum();
+            m_seen_units = saved_units;
+            item.end = m_last_end;
+            item.parts = v.parts;
+            item.literals = v.literals;
+            item.has_unit = v.has_unit;
+            item.pi_power = v.pi_power;
+            item.pi_position = v.pi_position;
+        }
+        --m_depth;
+        return item;
+    }
+
+    // [a, b, ...], (a, b, ...), <a, b, ...> after starts_vector(), items of any kind.
+    WrittenItem written_list() {
+        const Token& open = advance();
+        WrittenItem list;
+        list.is_list = true;
+        list.begin = open.begin;
+        TokenKind closer = TokenKind::RightParen;
+        std::string closer_text = "')'";
+        list.bracket = WrittenBracket::Round;
+        if (open.kind == TokenKind::LeftBracket) {
+            closer = TokenKind::RightBracket;
+            closer_text = "']'";
+            list.bracket = WrittenBracket::Square;
+        } else if (open.kind == TokenKind::LeftAngle) {
+            closer = TokenKind::RightAngle;
+            closer_text = open.text == "<" ? "'>'" : open.text == "\u27E8" ? "'\u27E9'" : "'\\rangle'";
+            list.bracket = WrittenBracket::Angle;
+        }
+        for (;;) {
+            list.items.push_back(written_item());
+            if (accept(TokenKind::Comma)) continue;
+            if (at(closer)) break;
+            if (at(TokenKind::End)) fail("expected " + closer_text + " to close the bracket", peek().begin);
+            fail("expected ',' or " + closer_text + " after a component", peek().begin);
+        }
+        list.end = advance().end;
+        return list;
+    }
+
+    // The {name} after \begin or \end; `position` is set to where the name starts.
+    std::string environment_name(const std::string& command, std::size_t& position) {
+        if (!accept(TokenKind::LeftBrace)) fail("expected '{' after \\" + command, peek().begin);
+        if (!at(TokenKind::Word)) fail("expected the name of a matrix environment, such as bmatrix", peek().begin);
+        position = peek().begin;
+        const std::string name(advance().text);
+        if (!accept(TokenKind::RightBrace)) fail("expected '}' to close the argument of \\" + command, peek().begin);
+        return name;
+    }
+
+    // \begin{bmatrix} a & b & c \\ d & e & f \end{bmatrix}: entries split by & into
+    // columns and by \\ into rows (a \\ before \end is allowed).
+    WrittenItem environment() {
+        const std::size_t begin = advance().begin;
+        std::size_t name_position = 0;
+        const std::string name = environment_name("begin", name_position);
+        constexpr std::array<std::string_view, 4> known{{"bmatrix", "pmatrix", "Bmatrix", "matrix"}};
+        if (std::find(known.begin(), known.end(), name) == known.end()) {
+            fail("unknown LaTeX environment '" + name + "': write \\begin{bmatrix} ... \\end{bmatrix}", name_position);
+        }
+        std::vector<std::vector<WrittenItem>> rows;
+        std::vector<WrittenItem> row;
+        const std::string end_text = "\\end{" + name + "}";
+        while (!at_command("end")) {
+            row.push_back(written_item());
+            if (accept(TokenKind::Ampersand)) continue;
+            if (accept(TokenKind::RowBreak)) {
+                rows.push_back(std::move(row));
+                row.clear();
+                continue;
+            }
+            if (at_command("end")) break;
+            if (at(TokenKind::End)) fail("expected " + end_text + " to close the matrix", peek().begin);
+            fail("expected '&', '\\\\' or " + end_text + " after an entry", peek().begin);
+        }
+        if (!row.empty()) rows.push_back(std::move(row));
+        const std::size_t end_position = advance().begin;
+        std::size_t end_name_position = 0;
+        if (environment_name("end", end_name_position) != name) fail("expected " + end_text, end_position);
+        if (rows.empty()) fail("the matrix has no entries", end_position);
+
+        WrittenItem item;
+        item.is_list = true;
+        item.bracket = WrittenBracket::Environment;
+        item.begin = begin;
+        item.end = m_last_end;
+        const bool column = std::all_of(rows.begin(), rows.end(), [](const auto& r) { return r.size() == 1; });
+        if (rows.size() == 1) {
+            item.items = std::move(rows.front());
+        } else if (column) {
+            for (auto& r : rows) item.items.push_back(std::move(r.front()));
+        } else {
+            for (auto& r : rows) {
+                WrittenItem row_item;
+                row_item.is_list = true;
+                row_item.bracket = WrittenBracket::Environment;
+                row_item.begin = r.front().begin;
+                row_item.end = r.back().end;
+                row_item.items = std::move(r);
+                item.items.push_back(std::move(row_item));
+            }
+        }
+        return item;
+    }
+
     // ---- arithmetic on partial results ----
 
     Value add(Value a, const Value& b, std::size_t position) const {
@@ -253,7 +436,13 @@ private:
         guarded(position, [&] {
             for (std::size_t i = 0; i < 4; ++i) a.parts[i] += b.parts[i];
         });
+        for (std::size_t i = 0; i < 4; ++i) {
+            const int terms = a.terms[i] + b.terms[i];
+            a.literals[i] = terms == 1 ? (a.terms[i] == 1 ? a.literals[i] : b.literals[i]) : std::nullopt;
+            a.terms[i] = terms;
+        }
         a.has_unit = a.has_unit || b.has_unit;
+        a.bare_unit = false;
         return a;
     }
 
@@ -266,6 +455,15 @@ private:
         });
         result.pi_power = a.pi_power + b.pi_power;
         result.pi_position = a.pi_power != 0 ? a.pi_position : b.pi_position;
+        // 0.707 i: the literal is the coefficient of the unit, and keeps its digits.
+        const bool coefficient_of_unit = a.bare_unit != b.bare_unit && !(a.has_unit && b.has_unit);
+        const std::optional<LiteralDigits> coefficient_digits = a.bare_unit ? b.literals[0] : a.literals[0];
+        forget_digits(result);
+        if (coefficient_of_unit) {
+            for (std::size_t i = 1; i < 4; ++i) {
+                if (result.terms[i] > 0) result.literals[i] = coefficient_digits;
+            }
+        }
         return result;
     }
 
@@ -277,6 +475,7 @@ private:
         });
         if (a.pi_power == 0) a.pi_position = b.pi_position;
         a.pi_power -= b.pi_power;
+        forget_digits(a);
         return a;
     }
 
@@ -295,7 +494,7 @@ private:
 
     Value term() {
         Value value = chain();
-        if (m_mode == Mode::Quaternion && starts_unit()) {
+        if (units_allowed() && starts_unit()) {
             const std::size_t position = peek().begin;
             value = multiply(value, unit(), position);
             while (at(TokenKind::Times) || at(TokenKind::Divide)) value = apply_operator(value);
@@ -352,7 +551,7 @@ private:
         if (starts_root()) return root();
         if (starts_pi()) return pi();
         if (starts_fraction()) return fraction();
-        if (m_mode == Mode::Quaternion && starts_unit()) return unit();
+        if (units_allowed() && starts_unit()) return unit();
         expected_number();
     }
 
@@ -375,6 +574,8 @@ private:
             }
             v.parts[0] = Rational(numerator, denominator);
         });
+        v.terms[0] = 1;
+        v.literals[0] = digits_of(text);
         return v;
     }
 
@@ -398,14 +599,16 @@ private:
             if (x.sign() < 0) fail("sqrt of a negative number", position);
             v.parts[0] = Exact::sqrt_of(x.rational());
         });
+        v.terms[0] = 1;
         return v;
     }
 
     Value pi() {
         const std::size_t position = advance().begin;
-        if (m_mode != Mode::Angle) fail("π is only allowed in an angle", position);
+        if (m_mode != Mode::Angle && m_mode != Mode::Answer) fail("π is only allowed in an angle", position);
         Value v;
         v.parts[0] = Exact(1);
+        v.terms[0] = 1;
         v.pi_power = 1;
         v.pi_position = position;
         return v;
@@ -447,6 +650,8 @@ private:
         Value v;
         v.parts[*index] = Exact(1);
         v.has_unit = true;
+        v.terms[*index] = 1;
+        v.bare_unit = true;
         return v;
     }
 
@@ -518,6 +723,7 @@ private:
     std::size_t m_index = 0;
     Mode m_mode = Mode::Number;
     int m_depth = 0;           // factors being read, one inside the other
+    std::size_t m_last_end = 0; // where the last token read ends
     unsigned m_seen_units = 0; // bit n set once unit n (1 = i, 2 = j, 3 = k) was read
 };
 
@@ -530,5 +736,7 @@ Quaternion parse_quaternion(std::string_view text) { return Parser(text).quatern
 Vec3 parse_vector(std::string_view text) { return Parser(text).vector(); }
 
 Angle parse_angle(std::string_view text) { return Parser(text).angle(); }
+
+WrittenAnswer parse_written_answer(std::string_view text) { return Parser(text).written_answer(); }
 
 } // namespace qtutor

@@ -1,6 +1,10 @@
 #pragma once
 
+#include <array>
+#include <cstddef>
+#include <optional>
 #include <string_view>
+#include <vector>
 
 #include "qtutor/core/angle.hpp"
 #include "qtutor/core/number.hpp"
@@ -41,5 +45,58 @@ Vec3 parse_vector(std::string_view text);
 // Rational multiples of π and rational degrees are exact, other radians
 // approximate. π marked as degrees, or π² and 1/π, are InputErrors.
 Angle parse_angle(std::string_view text);
+
+// ---- answers as students write them (read by answer_reader) ----
+
+// The digits of a number written as one literal (12, 0.707, 65.90), sign aside.
+struct LiteralDigits {
+    bool decimal = false;        // written with a decimal point
+    int significant_figures = 0; // digits from the first nonzero one on, trailing zeros
+                                 // included (120 and 1.20 have 3); 0 for 0 and 0.00
+    int decimal_places = 0;      // digits after the point: the last digit written is 10^-decimal_places
+};
+
+// How a written list is bracketed.
+enum class WrittenBracket { Round, Square, Angle, Environment };
+
+// One item of a written answer: a number or a sum a + bi + cj + dk, or a
+// bracketed list of items ([1, 2, 3, 4], (x, y, z), the rows of a matrix).
+struct WrittenItem {
+    std::size_t begin = 0; // the bytes [begin, end) of the text it was read from
+    std::size_t end = 0;
+    bool is_list = false;
+
+    // A number or a sum: the coefficients of 1, i, j, k, all times π^pi_power.
+    std::array<Exact, 4> parts{};
+    // The coefficients written as one number literal (0.707 in 0.707 + 0.707i), with their digits.
+    std::array<std::optional<LiteralDigits>, 4> literals{};
+    bool has_unit = false; // i, j or k appears
+    int pi_power = 0;
+    std::size_t pi_position = 0; // where π first appears
+
+    // A list: its bracket and items. A LaTeX matrix environment of one row or one
+    // column is a flat list; of several rows, a list of rows.
+    WrittenBracket bracket = WrittenBracket::Square;
+    std::vector<WrittenItem> items;
+};
+
+// The unit written after an answer: ° deg degrees, or rad radians.
+enum class WrittenAngleUnit { None, Degrees, Radians };
+
+// A whole written answer: one item and an optional angle unit after it.
+struct WrittenAnswer {
+    WrittenItem item;
+    WrittenAngleUnit unit = WrittenAngleUnit::None;
+    std::size_t unit_position = 0;
+};
+
+// Reads an answer of any shape, as the numbers above plus i, j, k (a + bi + cj + dk,
+// any order, implicit coefficients), π (radians or the number π), bracketed lists
+// [..] (..) <..> ⟨..⟩, nested (200 deep at most; a '(' starts a list only when a comma
+// follows inside it), LaTeX \begin{bmatrix} a & b \\ c & d \end{bmatrix} (also
+// pmatrix, Bmatrix, matrix), and a trailing angle unit. It says what was written and
+// leaves deciding whether that fits the expected shape to the caller. Throws
+// InputError as the functions above do.
+WrittenAnswer parse_written_answer(std::string_view text);
 
 } // namespace qtutor

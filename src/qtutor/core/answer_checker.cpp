@@ -1,0 +1,220 @@
+#include "qtutor/core/answer_checker.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cfloat>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <variant>
+
+#include "qtutor/core/answer_reader.hpp"
+#include "qtutor/core/errors.hpp"
+#include "qtutor/core/mistakes.hpp"
+
+namespace qtutor {
+
+namespace {
+
+constexpr std::array<std::string_view, 4> notes{{
+    "negated_rotation",
+    "negated_rotation_refused",
+    "given_in_radians",
+    "too_few_significant_figures",
+}};
+
+std::size_t value_count(AnswerShape shape) {
+    switch (shape) {
+    case AnswerShape::Scalar:
+    case AnswerShape::Angle: return 1;
+    case AnswerShape::Vector: return 3;
+    case AnswerShape::Quaternion:
+    case AnswerShape::Parts: return 4;
+    case AnswerShape::Matrix: return 9;
+    }
+    return 0;
+}
+
+std::string component_name(AnswerShape shape, std::size_t i) {
+    static constexpr std::array<std::string_view, 4> wxyz{{"w", "x", "y", "z"}};
+    switch (shape) {
+    case AnswerShape::Scalar: return "value";
+    case AnswerShape::Angle: return "angle";
+    case AnswerShape::Quaternion: return std::string(wxyz.at(i));
+    case AnswerShape::Vector: return std::string(wxyz.at(i + 1));
+    case AnswerShape::Matrix: return "R[" + std::to_string(i / 3 + 1) + "][" + std::to_string(i % 3 + 1) + "]";
+    case AnswerShape::Parts: return i == 0 ? "real part" : "vector part " + std::string(wxyz.at(i));
+    }
+    return "value";
+}
+
+double weight(AnswerShape shape, std::size_t i) {
+    if (shape == AnswerShape::Parts) return i == 0 ? 0.5 : 1.0 / 6.0;
+    return 1.0 / static_cast<double>(value_count(shape));
+}
+
+// How one written value compares with one target value.
+struct Comparison {
+    bool equal = false;
+    bool too_few_figures = false; // right at the digits written, but fewer than required
+};
+
+// |a − b| ≤ limit, in doubles, with room for the rounding of both.
+bool close(double a, double b, double limit) {
+    const double slack = 8 * DBL_EPSILON * std::max({1.0, std::fabs(a), std::fabs(b)});
+    return std::fabs(a - b) <= limit * (1 + 1e-9) + slack;
+}
+
+// Whether a literal with `places` decimal places is `target` rounded at its last digit.
+bool within_half_unit(const Number& value, const Number& target, int places, bool radians) {
+    const double half = 0.5 * std::pow(10.0, -places);
+    if (radians) return close(value.to_double(), target.to_double(), half * 180.0 / std::numbers::pi);
+    if (value.is_exact() && target.is_exact() && places >= 0 && places <= 17) {
+        try {
+            std::int64_t power = 1;
+            for (int i = 0; i < places; ++i) power *= 10;
+            return (value.exact() - target.exact()).abs() <= Exact(Rational(1, 2 * power));
+        } catch (const Error&) {
+            // too large for exact arithmetic: decide in doubles below
+        }
+    }
+    return close(value.to_double(), target.to_double(), half);
+}
+
+Comparison compare(const StudentAnswer& s, std::size_t i, const Number& value, const Number& target,
+                   const CheckPolicy& policy) {
+    if (value == target) return {true, false};
+    if (policy.absolute_tolerance > 0 && close(value.to_double(), target.to_double(), policy.absolute_tolerance)) {
+        return {true, false};
+    }
+    if (!s.literal[i] || !within_half_unit(value, target, s.decimal_places[i], s.radians)) return {false, false};
+    if (s.significant_figures[i] >= policy.significant_figures) return {true, false};
+    return {false, true};
+}
+
+// Each value of the answer (negated first if asked) against the targets.
+std::vector<Comparison> compare_all(const StudentAnswer& s, const std::vector<Number>& targets, const CheckPolicy& policy,
+                                    bool negate) {
+    std::vector<Comparison> result;
+    for (std::size_t i = 0; i < s.values.size() && i < targets.size(); ++i) {
+        result.push_back(compare(s, i, negate ? -s.values[i] : s.values[i], targets[i], policy));
+    }
+    result.resize(s.values.size());
+    return result;
+}
+
+bool all_equal(const std::vector<Comparison>& c, std::size_t expected_size) {
+    return c.size() == expected_size && std::all_of(c.begin(), c.end(), [](const Comparison& x) { return x.equal; });
+}
+
+bool is_rotation_kind(Kind kind) { return kind == Kind::Rotation || kind == Kind::Exp; }
+
+CheckResult invalid(const InvalidAnswer& a) {
+    CheckResult r;
+    r.verdict = Verdict::Invalid;
+    r.message = a.message;
+    r.position = a.position;
+    return r;
+}
+
+std::vector<ComponentResult> components_of(AnswerShape shape, const std::vector<Comparison>& c) {
+    std::vector<ComponentResult> result;
+    for (std::size_t i = 0; i < c.size(); ++i) result.push_back({component_name(shape, i), c[i].equal});
+    return result;
+}
+
+void add_note(CheckResult& r, std::string_view note) {
+    if (std::find(r.notes.begin(), r.notes.end(), note) == r.notes.end()) r.notes.emplace_back(note);
+}
+
+} // namespace
+
+CheckPolicy default_check_policy(Kind kind) {
+    CheckPolicy policy;
+    policy.accept_negated = is_rotation_kind(kind);
+    return policy;
+}
+
+std::span<const std::string_view> all_note_keys() { return notes; }
+
+CheckResult check_answer(const Problem& problem, const Answer& expected, std::string_view student_text,
+                         const CheckPolicy& policy) {
+    const AnswerShape shape = expected.shape;
+    if (expected.values.size() != value_count(shape)) {
+        throw std::invalid_argument("check_answer: the expected answer has " + std::to_string(expected.values.size()) +
+                                    " values, not the " + std::to_string(value_count(shape)) + " of its shape");
+    }
+    std::vector<Mistake> mistakes;
+    try {
+        mistakes = common_mistakes(problem);
+    } catch (const Error&) {
+        // a problem the solver cannot do has no mistakes to name; the answer is still checked
+    }
+    std::vector<AnswerShape> other_shapes;
+    for (const auto& m : mistakes) {
+        if (m.shape != shape && std::find(other_shapes.begin(), other_shapes.end(), m.shape) == other_shapes.end()) {
+            other_shapes.push_back(m.shape);
+        }
+    }
+
+    const ReadAnswer read = read_answer(student_text, shape, other_shapes);
+    if (const auto* bad = std::get_if<InvalidAnswer>(&read)) return invalid(*bad);
+    const StudentAnswer& s = std::get<StudentAnswer>(read);
+    const bool negation_allowed = policy.accept_negated && shape == AnswerShape::Quaternion;
+
+    CheckResult result;
+    if (s.radians) add_note(result, "given_in_radians");
+    if (s.shape != shape) {
+        // Read only because a mistake has this shape: name it, or refuse the shape.
+        for (const auto& m : mistakes) {
+            if (m.shape == s.shape && all_equal(compare_all(s, m.values, policy, false), m.values.size())) {
+                result.verdict = Verdict::Incorrect;
+                result.mistake = m.key;
+                for (std::size_t i = 0; i < value_count(shape); ++i) result.components.push_back({component_name(shape, i), false});
+                return result;
+            }
+        }
+        return invalid(std::get<InvalidAnswer>(read_answer(student_text, shape)));
+    }
+
+    const std::vector<Comparison> direct = compare_all(s, expected.values, policy, false);
+    if (all_equal(direct, expected.values.size())) {
+        result.verdict = Verdict::Correct;
+        result.score = 1.0;
+        result.components = components_of(shape, direct);
+        return result;
+    }
+    if (shape == AnswerShape::Quaternion && all_equal(compare_all(s, expected.values, policy, true), expected.values.size())) {
+        if (negation_allowed) {
+            result.verdict = Verdict::Correct;
+            result.score = 1.0;
+            result.components = components_of(shape, compare_all(s, expected.values, policy, true));
+            add_note(result, "negated_rotation");
+            return result;
+        }
+        if (is_rotation_kind(problem.kind)) add_note(result, "negated_rotation_refused");
+    }
+
+    result.components = components_of(shape, direct);
+    bool any_right = false;
+    for (std::size_t i = 0; i < direct.size(); ++i) {
+        if (direct[i].equal) {
+            any_right = true;
+            result.score += weight(shape, i);
+        } else if (direct[i].too_few_figures) {
+            add_note(result, "too_few_significant_figures");
+        }
+    }
+    result.verdict = any_right ? Verdict::PartiallyCorrect : Verdict::Incorrect;
+    for (const auto& m : mistakes) {
+        if (m.shape != shape) continue;
+        if (all_equal(compare_all(s, m.values, policy, false), m.values.size()) ||
+            (negation_allowed && all_equal(compare_all(s, m.values, policy, true), m.values.size()))) {
+            result.mistake = m.key;
+            break;
+        }
+    }
+    return result;
+}
+
+} // namespace qtutor
