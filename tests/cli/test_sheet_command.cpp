@@ -16,6 +16,7 @@
 #include <valijson/validator.hpp>
 
 #include "qtutor/core/kind.hpp"
+#include "support/required_tool.hpp"
 #include "support/run_process.hpp"
 
 namespace fs = std::filesystem;
@@ -156,6 +157,7 @@ TEST(SheetCommand, HostileNamesComeOutAsWritten) {
     std::vector<std::string> args{"--out", out.string(), "--students", roster.string(), "--title", hostile_name,
                                   "--sections", "norm,product", "--count", "1"};
     const bool pdf = have_program("pdflatex");
+    QTUTOR_REQUIRE_TOOL(pdf, "pdflatex");
     if (pdf) args.insert(args.end(), {"--formats", "md,tex,pdf,json"});
     const auto r = sheet(args);
     ASSERT_EQ(r.status, 0) << r.err;
@@ -177,7 +179,8 @@ TEST(SheetCommand, HostileNamesComeOutAsWritten) {
     if (pdf) {
         EXPECT_TRUE(fs::exists(folder / "worksheet.pdf"));
         EXPECT_TRUE(fs::exists(out / "worksheets.pdf"));
-        if (have_program("pdftotext")) {
+        QTUTOR_REQUIRE_TOOL(have_program("pdftotext"), "pdftotext");
+        {
             const auto text = run_process("/usr/bin/pdftotext", {(folder / "worksheet.pdf").string(), "-"});
             EXPECT_NE(text.out.find(hostile_name), std::string::npos)
                 << text.out.substr(0, 600);

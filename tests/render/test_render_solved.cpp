@@ -16,6 +16,7 @@
 #include "qtutor/render/latex_renderer.hpp"
 #include "qtutor/render/phrase_catalog.hpp"
 #include "qtutor/render/solution_renderer.hpp"
+#include "support/required_tool.hpp"
 
 using namespace qtutor;
 
@@ -166,7 +167,7 @@ TEST(RenderSolved, ChapterAnswersComeOutInTextbookForm) {
 }
 
 TEST(RenderSolved, AllKindsCompileWithPdflatex) {
-    if (std::system("pdflatex --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "pdflatex is not installed";
+    QTUTOR_REQUIRE_TOOL(std::system("pdflatex --version > /dev/null 2>&1") == 0, "pdflatex");
     // One document with every solution's fragment: one pdflatex run for all kinds.
     std::string document = "\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage{amssymb}\n\\begin{document}\n";
     for (const auto& problem : problems()) {

@@ -15,6 +15,7 @@
 #include "qtutor/render/template_set.hpp"
 #include "render/sheet_fixtures.hpp"
 #include "support/latex_compile.hpp"
+#include "support/required_tool.hpp"
 
 using namespace qtutor;
 using qtutor::testing::hostile_name;
@@ -211,7 +212,7 @@ TEST(SheetDocuments, ControlCharactersAndBrokenUtf8DoNotReachTheOutput) {
 
 TEST(SheetDocuments, HostileLatexCompilesAndPrintsTheNameAsWritten) {
     const auto program = pdflatex();
-    if (!program) GTEST_SKIP() << "pdflatex is not installed";
+    QTUTOR_REQUIRE_TOOL(program.has_value(), "pdflatex");
     const TemplateSet templates = TemplateSet::built_in();
     const SheetVariant variant = hostile_variant();
     for (const auto& [stem, tex] : std::vector<std::pair<std::string, std::string>>{
@@ -224,7 +225,7 @@ TEST(SheetDocuments, HostileLatexCompilesAndPrintsTheNameAsWritten) {
         EXPECT_EQ(run.log.find("\n! "), std::string::npos);
         EXPECT_TRUE(fs::exists(run.pdf));
         const auto text = qtutor::testing::pdf_text(run.pdf);
-        if (!text) continue; // pdftotext (poppler-utils) is not installed
+        QTUTOR_REQUIRE_TOOL(text.has_value(), "pdftotext");
         EXPECT_GE(count_of(*text, hostile_name), 2U) << *text;
         EXPECT_NE(text->find("#1_~x"), std::string::npos);
     }
@@ -252,7 +253,7 @@ TEST(SheetDocuments, CombinedWorksheetsGiveEachStudentTheirOwnPages) {
         EXPECT_EQ(count_of(pages, "\\textbf{Exercise "), variants[i].items.size());
     }
     const auto program = pdflatex();
-    if (!program) GTEST_SKIP() << "pdflatex is not installed";
+    QTUTOR_REQUIRE_TOOL(program.has_value(), "pdflatex");
     const auto run = qtutor::testing::compile_latex(*program, tex, "combined-worksheets");
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
     if (const auto text = qtutor::testing::pdf_text(run.pdf)) {
@@ -396,7 +397,7 @@ class LatexLayout : public ::testing::TestWithParam<Difficulty> {};
 
 TEST_P(LatexLayout, AllSectionsCompileWithoutOverfullLines) {
     const auto program = pdflatex();
-    if (!program) GTEST_SKIP() << "pdflatex is not installed";
+    QTUTOR_REQUIRE_TOOL(program.has_value(), "pdflatex");
     const Difficulty difficulty = GetParam();
     const TemplateSet templates = TemplateSet::built_in();
     for (const std::uint64_t seed : {1U, 2U}) {

@@ -12,6 +12,7 @@
 #include "qtutor/render/solution_renderer.hpp"
 #include "qtutor/render/text_width.hpp"
 #include "render/solution_fixtures.hpp"
+#include "support/required_tool.hpp"
 
 using namespace qtutor;
 using namespace qtutor::testing;
@@ -292,7 +293,7 @@ bool have_pdflatex() { return std::system("pdflatex --version > /dev/null 2>&1")
 } // namespace
 
 TEST(RenderLatex, DocumentCompilesWithPdflatex) {
-    if (!have_pdflatex()) GTEST_SKIP() << "pdflatex is not installed";
+    QTUTOR_REQUIRE_TOOL(have_pdflatex(), "pdflatex");
     Solution s = product_solution();
     s.notes = norm_solution().notes;
     s.steps.push_back({"t.special", ex::text("50% of $x & #y_{z}^~\\"), {}});

@@ -4,7 +4,12 @@
 
 // One thread: the asynchronous reader buys nothing for roster-sized files.
 #define CSV_IO_NO_THREAD
+// The library copies file names with strncpy into a buffer of the same size
+// and terminates them itself; GCC's truncation warning about it is noise.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-truncation"
 #include <libfccp/csv.h>
+#pragma GCC diagnostic pop
 
 #include "qtutor/core/errors.hpp"
 
