@@ -28,7 +28,23 @@ constexpr std::array<KindInfo, 18> kinds{{
     {Kind::Rodrigues, "rodrigues", "6", "AXIS ANGLE", "(0,0,1) 60", "rotation matrix by Rodrigues' formula"},
 }};
 
+std::vector<std::string_view> split(std::string_view text, std::string_view separator) {
+    std::vector<std::string_view> parts;
+    for (;;) {
+        const std::size_t at = text.find(separator);
+        parts.push_back(text.substr(0, at));
+        if (at == std::string_view::npos) return parts;
+        text.remove_prefix(at + separator.size());
+    }
+}
+
 } // namespace
+
+std::vector<std::vector<std::string_view>> operand_forms(const KindInfo& info) {
+    std::vector<std::vector<std::string_view>> forms;
+    for (const auto form : split(info.usage, " | ")) forms.push_back(split(form, " "));
+    return forms;
+}
 
 std::span<const KindInfo> all_kinds() { return kinds; }
 

@@ -3,6 +3,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 namespace qtutor {
 
@@ -39,6 +40,10 @@ struct KindInfo {
     std::string_view example;     // a runnable example of the operands: "[2,1,0,1] [3,1,2,1]"
     std::string_view summary;     // one line for --help
 };
+
+// The operand names of each form a kind accepts, read from its usage string:
+// {{"Q1", "Q2"}} for product, {{"Q", "VECTOR"}, {"AXIS", "ANGLE", "VECTOR"}} for rotate.
+std::vector<std::vector<std::string_view>> operand_forms(const KindInfo& info);
 
 // All kinds, in chapter order.
 std::span<const KindInfo> all_kinds();

@@ -39,22 +39,6 @@ const OperandName& operand_name(std::string_view name) {
     throw std::logic_error("read_problem: unknown operand name in a usage string: " + std::string(name));
 }
 
-std::vector<std::string_view> split(std::string_view text, std::string_view separator) {
-    std::vector<std::string_view> parts;
-    for (;;) {
-        const std::size_t at = text.find(separator);
-        parts.push_back(text.substr(0, at));
-        if (at == std::string_view::npos) return parts;
-        text.remove_prefix(at + separator.size());
-    }
-}
-
-// The operand lists a kind accepts: "Q VECTOR | AXIS ANGLE VECTOR" gives two.
-std::vector<std::vector<std::string_view>> forms_of(const KindInfo& info) {
-    std::vector<std::vector<std::string_view>> forms;
-    for (const auto form : split(info.usage, " | ")) forms.push_back(split(form, " "));
-    return forms;
-}
 
 std::string count_phrase(std::size_t count) { return std::to_string(count) + (count == 1 ? " operand" : " operands"); }
 
@@ -95,7 +79,7 @@ void read_operand(Problem& problem, const OperandName& operand, const std::strin
 
 Problem read_problem(Kind kind, const std::vector<std::string>& operands) {
     const KindInfo& info = kind_info(kind);
-    const auto forms = forms_of(info);
+    const auto forms = operand_forms(info);
     const std::vector<std::string_view>* form = nullptr;
     for (const auto& f : forms) {
         if (f.size() == operands.size()) form = &f;

@@ -24,22 +24,11 @@ std::string dump(const json& value, int indent = -1) {
     return value.dump(indent, ' ', false, json::error_handler_t::replace);
 }
 
-std::vector<std::string_view> split(std::string_view text, std::string_view separator) {
-    std::vector<std::string_view> parts;
-    for (;;) {
-        const std::size_t at = text.find(separator);
-        parts.push_back(text.substr(0, at));
-        if (at == std::string_view::npos) return parts;
-        text.remove_prefix(at + separator.size());
-    }
-}
-
 // The usage names of the operands the problem has: "Q1 Q2"; for rotate the form it uses.
 std::vector<std::string_view> operand_names(const Problem& problem) {
-    const auto forms = split(kind_info(problem.kind).usage, " | ");
-    std::string_view form = forms.front();
-    if (forms.size() > 1 && problem.quaternions.empty()) form = forms.back();
-    return split(form, " ");
+    const auto forms = operand_forms(kind_info(problem.kind));
+    if (forms.size() > 1 && problem.quaternions.empty()) return forms.back();
+    return forms.front();
 }
 
 std::string_view placeholder_of(std::string_view usage_name) {

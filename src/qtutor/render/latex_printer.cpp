@@ -17,17 +17,6 @@ namespace qtutor::detail {
 
 namespace {
 
-struct GreekLetter {
-    std::string_view name;
-    std::string_view command;
-};
-
-constexpr std::array<GreekLetter, 5> greek{{
-    {"theta", "\\theta"}, {"phi", "\\phi"}, {"alpha", "\\alpha"}, {"beta", "\\beta"}, {"pi", "\\pi"},
-}};
-
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 
 // "…\pi" ends with a control word, which would swallow a following letter.
 bool ends_with_control_word(const std::string& text) {
@@ -133,8 +122,8 @@ private:
     }
 
     static Piece symbol(const Symbol& s) {
-        const auto* letter = std::find_if(greek.begin(), greek.end(), [&](const GreekLetter& g) { return g.name == s.base; });
-        std::string base = letter == greek.end() ? s.base : std::string(letter->command);
+        const GreekLetter* letter = greek_letter(s.base);
+        std::string base = letter == nullptr ? s.base : std::string(letter->latex);
         switch (s.decoration) {
         case Decoration::None: break;
         case Decoration::Tilde: base = "\\tilde{" + base + "}"; break;

@@ -53,17 +53,6 @@ std::optional<std::string> map_script(std::string_view text, const std::array<Sc
     return out;
 }
 
-struct GreekLetter {
-    std::string_view name;
-    std::string_view letter;
-};
-
-constexpr std::array<GreekLetter, 5> greek{{
-    {"theta", "\u03B8"}, {"phi", "\u03C6"}, {"alpha", "\u03B1"}, {"beta", "\u03B2"}, {"pi", "\u03C0"},
-}};
-
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 bool is_alnum(char c) { return is_digit(c) || is_letter(c); }
 
 std::string wrap(const std::string& text) { return "(" + text + ")"; }
@@ -212,8 +201,8 @@ private:
 
     Piece symbol(const Symbol& s) {
         Piece piece;
-        const auto* letter = std::find_if(greek.begin(), greek.end(), [&](const GreekLetter& g) { return g.name == s.base; });
-        piece.text = letter == greek.end() || !m_tokens.unicode ? s.base : std::string(letter->letter);
+        const GreekLetter* letter = greek_letter(s.base);
+        piece.text = letter == nullptr || !m_tokens.unicode ? s.base : std::string(letter->unicode);
         switch (s.decoration) {
         case Decoration::None: break;
         case Decoration::Tilde: piece.text += m_tokens.tilde; break;

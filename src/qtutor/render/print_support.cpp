@@ -1,9 +1,32 @@
 #include "qtutor/render/print_support.hpp"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 namespace qtutor::detail {
+
+namespace {
+
+constexpr std::array<GreekLetter, 5> greek_letters{{
+    {"theta", "\u03B8", "\\theta"},
+    {"phi", "\u03C6", "\\phi"},
+    {"alpha", "\u03B1", "\\alpha"},
+    {"beta", "\u03B2", "\\beta"},
+    {"pi", "\u03C0", "\\pi"},
+}};
+
+} // namespace
+
+const GreekLetter* greek_letter(std::string_view base) {
+    for (const auto& letter : greek_letters) {
+        if (letter.name == base) return &letter;
+    }
+    return nullptr;
+}
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 
 const Expr& child(const ExprNode& node, std::size_t i) {
     if (i >= node.children.size() || !node.children[i]) {

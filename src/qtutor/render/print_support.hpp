@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "qtutor/core/expr.hpp"
 
@@ -32,6 +33,20 @@ struct Piece {
     bool starts_word = false; // begins with a function name or words: juxtaposition needs a space
     bool ends_word = false;   // ends with words
 };
+
+// A symbol base both printers write as a Greek letter: theta → θ / \theta.
+struct GreekLetter {
+    std::string_view name;
+    std::string_view unicode;
+    std::string_view latex;
+};
+
+// The Greek letter a symbol base names, or nullptr for a base printed as written.
+const GreekLetter* greek_letter(std::string_view base);
+
+// ASCII digits and letters (never the locale's).
+bool is_digit(char c);
+bool is_letter(char c);
 
 // The i-th child of a node; throws std::logic_error when the tree lacks it.
 const Expr& child(const ExprNode& node, std::size_t i);
