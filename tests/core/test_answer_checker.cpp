@@ -101,9 +101,14 @@ TEST(AnswerCheckerTolerance, DecimalsAgainstAnExactValueAtTheEdge) {
     EXPECT_TRUE(correct(d, "0.7071"));
     EXPECT_TRUE(correct(d, "0.70711"));
     EXPECT_TRUE(correct(d, "0.707107"));
-    EXPECT_FALSE(correct(d, "0.7072")); // wrong at the fourth digit written
+    // Within half a unit of the third figure, 0.0005: digits beyond it are not held against the student.
+    EXPECT_TRUE(correct(d, "0.7072"));
+    EXPECT_TRUE(correct(d, "0.70710"));
+    EXPECT_TRUE(correct(d, "0.70760")); // 0.000493 above
+    EXPECT_FALSE(correct(d, "0.70761")); // 0.000503 above
+    EXPECT_TRUE(correct(d, "0.70661")); // 0.000497 below
+    EXPECT_FALSE(correct(d, "0.70660")); // 0.000507 below
     EXPECT_FALSE(correct(d, "0.708"));
-    EXPECT_FALSE(correct(d, "0.70710")); // 0.707107 rounds to 0.70711
     EXPECT_FALSE(correct(d, "-0.707"));
     const CheckResult coarse = check(d, "0.71");
     EXPECT_EQ(coarse.verdict, Verdict::Incorrect);
@@ -115,6 +120,8 @@ TEST(AnswerCheckerTolerance, DecimalsAgainstAnExactValueAtTheEdge) {
     EXPECT_TRUE(correct(d, "0.7", figures(1)));
     EXPECT_FALSE(correct(d, "0.707", figures(4)));
     EXPECT_TRUE(correct(d, "0.7071", figures(4)));
+    EXPECT_TRUE(correct(d, "0.70715", figures(4))); // 0.000043 above; the half unit is 0.00005
+    EXPECT_FALSE(correct(d, "0.70716", figures(4))); // 0.000053 above
 }
 
 TEST(AnswerCheckerTolerance, ExactHalfwayValuesAcceptBothRoundings) {
@@ -123,8 +130,16 @@ TEST(AnswerCheckerTolerance, ExactHalfwayValuesAcceptBothRoundings) {
     EXPECT_TRUE(correct(d, "0.87", figures(2)));
     EXPECT_TRUE(correct(d, "0.88", figures(2)));
     EXPECT_FALSE(correct(d, "0.86", figures(2)));
-    EXPECT_FALSE(correct(d, "0.874", figures(2))); // more digits must be right too
+    EXPECT_FALSE(correct(d, "0.8699", figures(2))); // just outside the half unit, 0.005
+    EXPECT_FALSE(correct(d, "0.8801", figures(2)));
+    EXPECT_TRUE(correct(d, "0.874", figures(2)));
     EXPECT_TRUE(correct(d, "0.875"));
+    // A power of ten: the third figure of 1/10 is 0.001, decided exactly.
+    const Item tenth = item(Kind::Dot, {"[1/10, 0, 0, 0]", "[1, 0, 0, 0]"});
+    EXPECT_TRUE(correct(tenth, "0.1005"));
+    EXPECT_FALSE(correct(tenth, "0.1006"));
+    EXPECT_TRUE(correct(tenth, "0.0995")); // exactly half a unit below
+    EXPECT_FALSE(correct(tenth, "0.09949"));
 }
 
 TEST(AnswerCheckerTolerance, AbsoluteToleranceFromTheKey) {
@@ -145,7 +160,12 @@ TEST(AnswerCheckerTolerance, AnglesInDegreesAtTheEdge) {
     EXPECT_TRUE(correct(a, "\u03B8 \u2248 65.9 deg"));
     EXPECT_TRUE(correct(a, "65.91"));
     EXPECT_TRUE(correct(a, "65.905"));
-    EXPECT_FALSE(correct(a, "65.90\u00B0")); // 65.905… rounds to 65.91 at four figures
+    EXPECT_TRUE(correct(a, "65.90\u00B0")); // the chapter's own value: within 0.05 of 65.905…
+    // The half unit of the third figure is 0.05: [65.855…, 65.955…].
+    EXPECT_TRUE(correct(a, "65.95"));
+    EXPECT_FALSE(correct(a, "65.96"));
+    EXPECT_TRUE(correct(a, "65.86"));
+    EXPECT_FALSE(correct(a, "65.85"));
     EXPECT_FALSE(correct(a, "65.8"));
     EXPECT_FALSE(correct(a, "66.0"));
     const CheckResult whole = check(a, "66");
@@ -166,8 +186,10 @@ TEST(AnswerCheckerTolerance, AnglesInRadiansAreCheckedInRadians) {
     EXPECT_TRUE(has_note(r, "given_in_radians"));
     EXPECT_TRUE(correct(a, "1.150 rad"));
     EXPECT_TRUE(correct(a, "1.1503 radians"));
+    EXPECT_TRUE(correct(a, "1.1504 rad"));
+    EXPECT_TRUE(correct(a, "1.155 rad")); // 0.0047 rad above; the half unit is 0.005 rad
+    EXPECT_FALSE(correct(a, "1.156 rad")); // 0.0057 rad above
     EXPECT_FALSE(correct(a, "1.16 rad"));
-    EXPECT_FALSE(correct(a, "1.1504 rad"));
     EXPECT_FALSE(correct(a, "1.2 rad")); // two figures
     const Item b = item(Kind::Angle, {"[sqrt(2)/2, 0, sqrt(2)/2, 0]", "[0, 0, -1, 0]"}); // Example 7.3: 135°
     EXPECT_TRUE(correct(b, "135"));
@@ -175,7 +197,9 @@ TEST(AnswerCheckerTolerance, AnglesInRadiansAreCheckedInRadians) {
     EXPECT_TRUE(correct(b, "3\u03C0/4"));
     EXPECT_TRUE(correct(b, "3pi/4 rad"));
     EXPECT_TRUE(correct(b, "2.356 rad"));
-    EXPECT_FALSE(correct(b, "134.9"));
+    EXPECT_TRUE(correct(b, "134.9"));
+    EXPECT_TRUE(correct(b, "134.5")); // exactly half a unit of the third figure below 135
+    EXPECT_FALSE(correct(b, "134.4"));
     EXPECT_FALSE(correct(b, "\u03C0/2"));
 }
 
@@ -330,4 +354,25 @@ TEST(AnswerCheckerNotes, EveryNoteKeyIsListed) {
     for (const char* note : {"negated_rotation", "negated_rotation_refused", "given_in_radians", "too_few_significant_figures"}) {
         EXPECT_NE(std::find(keys.begin(), keys.end(), note), keys.end()) << note;
     }
+}
+
+TEST(AnswerCheckerRead, TheResultSaysHowTheAnswerWasRead) {
+    const Item p = item(Kind::Product, {"[2,1,0,1]", "[3,1,2,1]"});
+    const CheckResult c = check(p, "4 + 7i + 4j + 3k");
+    ASSERT_TRUE(c.read.has_value());
+    EXPECT_EQ(c.read->shape, AnswerShape::Quaternion);
+    EXPECT_EQ(c.read->values, (std::vector<Number>{4, 7, 4, 3}));
+    const CheckResult d = check(p, "[0.50, 3, 4, 7]");
+    ASSERT_TRUE(d.read.has_value());
+    EXPECT_TRUE(d.read->literal[0] && d.read->decimal[0]);
+    EXPECT_EQ(d.read->decimal_places[0], 2);
+    // A quaternion written for a dot product is read as a quaternion, to name the mistake.
+    const Item dot = item(Kind::Dot, {"[2,0,-3,1]", "[3,1,-2,1]"});
+    const Quaternion prod = dot.problem.quaternions[0] * dot.problem.quaternions[1];
+    const CheckResult q = check(dot, qtutor::testing::answer_text(AnswerShape::Quaternion, {prod.w, prod.x, prod.y, prod.z}));
+    ASSERT_TRUE(q.read.has_value());
+    EXPECT_EQ(q.read->shape, AnswerShape::Quaternion);
+    // Nothing was read from what cannot be read.
+    EXPECT_FALSE(check(p, "[4, 3, 4").read.has_value());
+    EXPECT_FALSE(check(p, "(4, 3, 4)").read.has_value());
 }

@@ -5,6 +5,7 @@
 #include <cfloat>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <variant>
 
@@ -65,20 +66,61 @@ bool close(double a, double b, double limit) {
     return std::fabs(a - b) <= limit * (1 + 1e-9) + slack;
 }
 
-// Whether a literal with `places` decimal places is `target` rounded at its last digit.
-bool within_half_unit(const Number& value, const Number& target, int places, bool radians) {
-    const double half = 0.5 * std::pow(10.0, -places);
+// 10^n as an exact rational, for |n| ≤ 18 (else nothing: too large for int64).
+std::optional<Rational> power_of_ten(int n) {
+    if (n < -18 || n > 18) return std::nullopt;
+    std::int64_t p = 1;
+    for (int i = 0; i < (n < 0 ? -n : n); ++i) p *= 10;
+    return n < 0 ? Rational(1, p) : Rational(p);
+}
+
+// |value − target| ≤ half a unit in the decimal place `place` (the unit is 10^place),
+// exactly when both are exact and the unit fits, in doubles otherwise. `radians`:
+// the values are degrees, the unit is in radians.
+bool within_half_unit(const Number& value, const Number& target, int place, bool radians) {
+    const double half = 0.5 * std::pow(10.0, place);
     if (radians) return close(value.to_double(), target.to_double(), half * 180.0 / std::numbers::pi);
-    if (value.is_exact() && target.is_exact() && places >= 0 && places <= 17) {
-        try {
-            std::int64_t power = 1;
-            for (int i = 0; i < places; ++i) power *= 10;
-            return (value.exact() - target.exact()).abs() <= Exact(Rational(1, 2 * power));
-        } catch (const Error&) {
-            // too large for exact arithmetic: decide in doubles below
+    if (value.is_exact() && target.is_exact()) {
+        if (const auto unit = power_of_ten(place)) {
+            try {
+                return (value.exact() - target.exact()).abs() <= Exact(*unit * Rational(1, 2));
+            } catch (const Error&) {
+                // too large for exact arithmetic: decide in doubles below
+            }
         }
     }
     return close(value.to_double(), target.to_double(), half);
+}
+
+// The decimal exponent of the leading digit of a nonzero target: n with 10^n ≤ |t| < 10^(n+1),
+// from doubles, then made exact for exact targets (a double near a power of ten can be off by one).
+int leading_exponent(const Number& target) {
+    int n = static_cast<int>(std::floor(std::log10(std::fabs(target.to_double()))));
+    if (!target.is_exact()) return n;
+    try {
+        const Exact magnitude = target.exact().abs();
+        for (int guard = 0; guard < 2; ++guard) {
+            const auto low = power_of_ten(n);
+            const auto high = power_of_ten(n + 1);
+            if (!low || !high) break;
+            if (magnitude < Exact(*low)) --n;
+            else if (magnitude >= Exact(*high)) ++n;
+            else break;
+        }
+    } catch (const Error&) {
+        // too large to compare exactly: keep the estimate from doubles
+    }
+    return n;
+}
+
+// Whether a literal is within half a unit of the target's figures-th significant figure
+// (in radians when the literal's digits are radians). A zero target has no significant
+// figures: only an exactly equal value matches it (rule 1).
+bool rounds_to_target(const Number& value, const Number& target, int figures, bool radians) {
+    const double t = radians ? target.to_double() * std::numbers::pi / 180.0 : target.to_double();
+    if (t == 0 || !std::isfinite(t)) return false;
+    const int leading = radians ? static_cast<int>(std::floor(std::log10(std::fabs(t)))) : leading_exponent(target);
+    return within_half_unit(value, target, leading - figures + 1, radians);
 }
 
 Comparison compare(const StudentAnswer& s, std::size_t i, const Number& value, const Number& target,
@@ -87,9 +129,12 @@ Comparison compare(const StudentAnswer& s, std::size_t i, const Number& value, c
     if (policy.absolute_tolerance > 0 && close(value.to_double(), target.to_double(), policy.absolute_tolerance)) {
         return {true, false};
     }
-    if (!s.literal[i] || !within_half_unit(value, target, s.decimal_places[i], s.radians)) return {false, false};
-    if (s.significant_figures[i] >= policy.significant_figures) return {true, false};
-    return {false, true};
+    if (!s.literal[i]) return {false, false};
+    if (s.significant_figures[i] >= policy.significant_figures) {
+        return {rounds_to_target(value, target, policy.significant_figures, s.radians), false};
+    }
+    // Too few figures: worth a note when the literal is the target rounded at its own last digit.
+    return {false, within_half_unit(value, target, -s.decimal_places[i], s.radians)};
 }
 
 // Each value of the answer (negated first if asked) against the targets.
@@ -163,6 +208,7 @@ CheckResult check_answer(const Problem& problem, const Answer& expected, std::st
     const bool negation_allowed = policy.accept_negated && shape == AnswerShape::Quaternion;
 
     CheckResult result;
+    result.read = s;
     if (s.radians) add_note(result, "given_in_radians");
     if (s.shape != shape) {
         // Read only because a mistake has this shape: name it, or refuse the shape.

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "qtutor/core/answer_reader.hpp"
 #include "qtutor/core/kind.hpp"
 #include "qtutor/core/number.hpp"
 #include "qtutor/core/problem.hpp"
@@ -25,13 +26,14 @@ namespace qtutor {
 //     value was written. For angles the tolerance is in degrees.
 //  3. A number literal (0.707, 65.9, 66, −0.7071; see StudentAnswer) is a rounded
 //     value: it counts when it has at least significant_figures significant figures
-//     and lies within half a unit in its last written digit of e, i.e. it is e
-//     correctly rounded at the digits the student wrote. So against √2/2 = 0.707106…
-//     0.707 and 0.7071 count, 0.7072 and 0.708 do not, and 0.71 has too few figures;
-//     against 65.905…°, 65.9 and 65.91 count, 65.8 and 65.90 do not, 66 has too few
-//     figures. Exact e are compared exactly, so an e that ends in 5 at the next digit
-//     accepts both roundings. For an angle written in radians (1.15 rad) the half
-//     unit is in radians.
+//     and lies within half a unit of e's significant_figures-th significant figure.
+//     So at 3 figures, against √2/2 = 0.707106… (a unit of 0.001) 0.707, 0.7071 and
+//     0.7072 count, 0.708 does not, and 0.71 has too few figures; against 65.905…°
+//     (a unit of 0.1) 65.9, 65.90 and 65.91 count, 65.8 does not, 66 has too few
+//     figures. Digits beyond the required ones are not held against the student.
+//     Exact e are compared exactly, and the half unit itself counts (7/8 at two
+//     figures accepts 0.87 and 0.88). A zero e is matched only by rule 1. For an
+//     angle written in radians (1.15 rad) the figures are those of e in radians.
 // Other expressions (1.414/2, 0.7·√2) are exact values, compared by rules 1 and 2.
 struct CheckPolicy {
     int significant_figures = 3;
@@ -67,6 +69,9 @@ struct CheckResult {
     // Note keys (content/mistakes.json): "negated_rotation", "negated_rotation_refused",
     // "given_in_radians", "too_few_significant_figures".
     std::vector<std::string> notes;
+    // How the answer was read (its shape may be a mistake's: a quaternion for a dot
+    // product); empty for Invalid.
+    std::optional<StudentAnswer> read;
     // For Invalid: what cannot be read, and the byte position in the text.
     std::string message;
     std::size_t position = 0;
