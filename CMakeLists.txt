@@ -11,6 +11,7 @@ endif()
 
 option(QTUTOR_BUILD_TESTS "Build the test suite" ON)
 option(QTUTOR_WERROR "Treat warnings as errors" OFF)
+option(QTUTOR_FUZZ "Build the libFuzzer harnesses (clang only; see scripts/fuzz)" OFF)
 
 # Every target of ours links this to get the same warnings.
 add_library(qtutor_warnings INTERFACE)
@@ -35,6 +36,7 @@ add_subdirectory(templates)
 add_subdirectory(src/qtutor/core)
 add_subdirectory(src/qtutor/render)
 add_subdirectory(src/qtutor/cli)
+add_subdirectory(fuzz)
 
 if(QTUTOR_BUILD_TESTS)
   enable_testing()

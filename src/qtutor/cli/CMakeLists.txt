@@ -1,8 +1,10 @@
 # cli: one file per subcommand; main.cpp only wires them. Adds CLI11.
 set(QTUTOR_CLI_SOURCES
   app.cpp
+  check_command.cpp
   csv_rows.cpp
   error_report.cpp
+  grade_command.cpp
   output_files.cpp
   pdf_compiler.cpp
   progress.cpp

@@ -5,7 +5,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "qtutor/cli/check_command.hpp"
 #include "qtutor/cli/error_report.hpp"
+#include "qtutor/cli/grade_command.hpp"
 #include "qtutor/cli/sheet_command.hpp"
 #include "qtutor/cli/solve_command.hpp"
 #include "qtutor/core/errors.hpp"
@@ -21,6 +23,8 @@ int run(int argc, char** argv) {
     int status = 0;
     setup_solve(app, &status);
     setup_sheet(app, &status);
+    setup_check(app, &status);
+    setup_grade(app, &status);
 
     try {
         app.parse(argc, argv);

@@ -12,7 +12,7 @@ namespace qtutor::cli {
 std::vector<RosterEntry> read_roster(const std::filesystem::path& path) {
     std::vector<RosterEntry> roster;
     std::map<std::string, unsigned> first_line_of;
-    read_csv_rows(path, {"id", "name"}, [&](unsigned line, std::array<std::string, 2>& fields) {
+    read_csv_rows<2>(path, {"id", "name"}, [&](unsigned line, CsvFields<2>& fields) {
         auto& [id, name] = fields;
         if (id.empty()) throw Error(fmt::format("{}:{}: empty student id", path.string(), line));
         const auto [it, inserted] = first_line_of.emplace(id, line);

@@ -20,6 +20,12 @@ set(QTUTOR_RENDER_SOURCES
   template_set.cpp
   sheet_documents.cpp
   answer_key_json.cpp
+  answer_key_reader.cpp
+  mistake_catalog.cpp
+  check_report.cpp
+  csv_text.cpp
+  grade_book.cpp
+  grade_report.cpp
 )
 
 add_library(qtutor_render STATIC ${QTUTOR_RENDER_SOURCES})

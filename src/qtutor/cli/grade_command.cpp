@@ -1,0 +1,140 @@
+#include "qtutor/cli/grade_command.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <functional>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "qtutor/cli/csv_rows.hpp"
+#include "qtutor/cli/output_files.hpp"
+#include "qtutor/core/answer_checker.hpp"
+#include "qtutor/core/errors.hpp"
+#include "qtutor/render/answer_key_reader.hpp"
+#include "qtutor/render/grade_book.hpp"
+#include "qtutor/render/grade_report.hpp"
+
+namespace qtutor::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool blank(std::string_view text) { return text.find_first_not_of(" \t\r\n") == std::string_view::npos; }
+
+// Throws Error naming the first file that exists, unless force is set.
+void refuse_existing(const std::vector<fs::path>& paths, bool force) {
+    if (force) return;
+    for (const auto& p : paths) {
+        if (fs::exists(p)) throw Error(fmt::format("{} exists already (use --force to overwrite)", p.string()));
+    }
+}
+
+// Writes a file's text to a stream, so that a large grades.csv is never held whole.
+using Writer = std::function<void(std::ostream&)>;
+
+// Writes files that may lie in different folders whole or not at all: one
+// OutputFiles per folder, every file staged before any is moved into place.
+void write_files(const std::vector<std::pair<fs::path, Writer>>& files, bool force) {
+    std::map<fs::path, std::unique_ptr<OutputFiles>> by_folder;
+    std::vector<fs::path> targets;
+    for (const auto& [path, writer] : files) {
+        const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+        auto& staged = by_folder[folder];
+        if (!staged) staged = std::make_unique<OutputFiles>(folder, force);
+        std::ofstream file(staged->staged_path(path.filename()), std::ios::binary);
+        writer(file);
+        file.close();
+        if (!file) throw Error(fmt::format("cannot write {}", path.string()));
+        staged->adopt(path.filename());
+        targets.push_back(path);
+    }
+    refuse_existing(targets, force);
+    for (auto& [folder, staged] : by_folder) staged->commit();
+}
+
+} // namespace
+
+void setup_grade(CLI::App& app, int* status) {
+    auto options = std::make_shared<GradeOptions>();
+    CLI::App* grade = app.add_subcommand("grade", "Grade a class's answers against an answer key");
+    grade->add_option("--key", options->key, "The JSON answer key that qtutor sheet wrote (answer-key.json)")->required();
+    grade->add_option("--answers", options->answers, "CSV with the columns student_id,item,answer, one answer a row")
+        ->required();
+    grade->add_option("--out", options->out, "Where to write grades.csv (default: standard output)");
+    grade->add_option("--report", options->report, "Where to write the class report (Markdown)");
+    grade->add_flag("--force", options->force, "Overwrite files that exist already");
+    grade->footer("Exit status: 0 every row graded, 1 some rows could not be used (warnings say which), "
+                  "2 a bad key or answers file.");
+    grade->callback([options, status] { *status = run_grade(*options, std::cout, std::cerr); });
+}
+
+int run_grade(const GradeOptions& options, std::ostream& out, std::ostream& err) {
+    std::vector<fs::path> targets;
+    if (!options.out.empty()) targets.emplace_back(options.out);
+    if (!options.report.empty()) targets.emplace_back(options.report);
+    refuse_existing(targets, options.force); // before the work: nothing is lost
+
+    const AnswerKey key = read_answer_key(fs::path(options.key));
+    GradeBook book(key);
+    const std::string& answers_name = options.answers;
+    std::size_t rows = 0;
+    std::size_t bad_rows = 0;
+    std::size_t graded = 0;
+    auto warn = [&](unsigned line, const std::string& message) {
+        ++bad_rows;
+        err << fmt::format("qtutor: warning: {}:{}: {}\n", answers_name, line, message);
+    };
+    read_csv_rows<3>(
+        options.answers, {"student_id", "item", "answer"},
+        [&](unsigned line, CsvFields<3>& fields) {
+            ++rows;
+            const auto& [student_id, item_id, answer] = fields;
+            if (student_id.empty()) return warn(line, "empty student_id");
+            if (item_id.empty()) return warn(line, "empty item");
+            const GradeBook::Found found = book.find(student_id, item_id);
+            if (!found.slot) return warn(line, found.error);
+            const GradeEntry& entry = book.entry(*found.slot);
+            if (entry.answered) {
+                return warn(line, fmt::format("a second answer of {} to {} (the first, on line {}, counts)", student_id,
+                                              item_id, entry.line));
+            }
+            if (blank(answer)) return; // an empty answer is no answer
+            const CheckableItem item = key.checkable(book.item(*found.slot));
+            book.record(*found.slot, check_answer(item.problem(), item.expected(), answer, item.policy()), line);
+            ++graded;
+        },
+        [&](unsigned line, const std::string& message) {
+            ++rows;
+            warn(line, message);
+        });
+
+    std::size_t entries = 0;
+    for (const auto& s : book.students()) entries += s.entries.size();
+    const std::string summary =
+        fmt::format("graded {} answer(s) of {} student(s); {} of {} item(s) unanswered", graded, book.students().size(),
+                    entries - graded, entries);
+    std::vector<std::pair<fs::path, Writer>> written;
+    if (!options.out.empty()) written.emplace_back(options.out, [&](std::ostream& o) { write_grades_csv(o, book); });
+    if (!options.report.empty()) {
+        written.emplace_back(options.report, [&](std::ostream& o) {
+            o << render_grade_report(book, {options.key, options.answers, bad_rows});
+        });
+    }
+    write_files(written, options.force);
+    if (options.out.empty()) write_grades_csv(out, book);
+    err << fmt::format("qtutor: {}\n", summary);
+    if (bad_rows > 0) {
+        err << fmt::format("qtutor: {} of {} row(s) of {} could not be used (see the warnings above)\n", bad_rows, rows,
+                           answers_name);
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace qtutor::cli
