@@ -44,17 +44,6 @@ const std::vector<FixedItem>& items() {
     return all;
 }
 
-std::size_t value_count(AnswerShape shape) {
-    switch (shape) {
-    case AnswerShape::Scalar:
-    case AnswerShape::Angle: return 1;
-    case AnswerShape::Vector: return 3;
-    case AnswerShape::Quaternion:
-    case AnswerShape::Parts: return 4;
-    case AnswerShape::Matrix: return 9;
-    }
-    return 0;
-}
 
 // The reader's promises about what it returns; a broken one stops the fuzzer.
 void check_reading(const ReadAnswer& read, std::string_view text) {
@@ -64,7 +53,7 @@ void check_reading(const ReadAnswer& read, std::string_view text) {
     }
     const auto& a = std::get<StudentAnswer>(read);
     const std::size_t n = a.values.size();
-    if (n != value_count(a.shape) || a.literal.size() != n || a.decimal.size() != n ||
+    if (n != answer_value_count(a.shape) || a.literal.size() != n || a.decimal.size() != n ||
         a.significant_figures.size() != n || a.decimal_places.size() != n) {
         __builtin_trap();
     }

@@ -24,17 +24,6 @@ constexpr std::array<std::string_view, 4> notes{{
     "too_few_significant_figures",
 }};
 
-std::size_t value_count(AnswerShape shape) {
-    switch (shape) {
-    case AnswerShape::Scalar:
-    case AnswerShape::Angle: return 1;
-    case AnswerShape::Vector: return 3;
-    case AnswerShape::Quaternion:
-    case AnswerShape::Parts: return 4;
-    case AnswerShape::Matrix: return 9;
-    }
-    return 0;
-}
 
 std::string component_name(AnswerShape shape, std::size_t i) {
     static constexpr std::array<std::string_view, 4> wxyz{{"w", "x", "y", "z"}};
@@ -51,7 +40,7 @@ std::string component_name(AnswerShape shape, std::size_t i) {
 
 double weight(AnswerShape shape, std::size_t i) {
     if (shape == AnswerShape::Parts) return i == 0 ? 0.5 : 1.0 / 6.0;
-    return 1.0 / static_cast<double>(value_count(shape));
+    return 1.0 / static_cast<double>(answer_value_count(shape));
 }
 
 // How one written value compares with one target value.
@@ -185,9 +174,9 @@ std::span<const std::string_view> all_note_keys() { return notes; }
 CheckResult check_answer(const Problem& problem, const Answer& expected, std::string_view student_text,
                          const CheckPolicy& policy) {
     const AnswerShape shape = expected.shape;
-    if (expected.values.size() != value_count(shape)) {
+    if (expected.values.size() != answer_value_count(shape)) {
         throw std::invalid_argument("check_answer: the expected answer has " + std::to_string(expected.values.size()) +
-                                    " values, not the " + std::to_string(value_count(shape)) + " of its shape");
+                                    " values, not the " + std::to_string(answer_value_count(shape)) + " of its shape");
     }
     std::vector<Mistake> mistakes;
     try {
@@ -216,7 +205,7 @@ CheckResult check_answer(const Problem& problem, const Answer& expected, std::st
             if (m.shape == s.shape && all_equal(compare_all(s, m.values, policy, false), m.values.size())) {
                 result.verdict = Verdict::Incorrect;
                 result.mistake = m.key;
-                for (std::size_t i = 0; i < value_count(shape); ++i) result.components.push_back({component_name(shape, i), false});
+                for (std::size_t i = 0; i < answer_value_count(shape); ++i) result.components.push_back({component_name(shape, i), false});
                 return result;
             }
         }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,19 @@ enum class AnswerShape {
     Matrix,     // values = 9 entries, row by row
     Parts,      // values = {real, x, y, z}: real part and vector part
 };
+
+// How many values an answer of the shape holds: 1, 1, 4, 3, 9, 4.
+constexpr std::size_t answer_value_count(AnswerShape shape) {
+    switch (shape) {
+        case AnswerShape::Scalar:
+        case AnswerShape::Angle: return 1;
+        case AnswerShape::Vector: return 3;
+        case AnswerShape::Quaternion:
+        case AnswerShape::Parts: return 4;
+        case AnswerShape::Matrix: return 9;
+    }
+    return 0;
+}
 
 struct Answer {
     AnswerShape shape = AnswerShape::Scalar;

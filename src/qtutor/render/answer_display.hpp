@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "qtutor/core/expr.hpp"
 #include "qtutor/core/solution.hpp"
 
@@ -10,8 +12,9 @@ namespace qtutor {
 // Throws std::logic_error when the values do not fit the shape.
 Expr answer_expression(const Answer& answer);
 
-// How many values an answer of the shape holds: 1, 1, 4, 3, 9, 4.
-std::size_t answer_value_count(AnswerShape shape);
+// Number leaves laid out by shape: [w, x, y, z], (x, y, z), 45°, a 3×3 matrix,
+// "a, (x, y, z)". Throws std::logic_error when their count does not fit the shape.
+Expr shaped_literal(AnswerShape shape, std::vector<Expr> leaves);
 
 // The shape's name in JSON: "scalar", "angle", "quaternion", "vector", "matrix", "parts".
 const char* answer_shape_name(AnswerShape shape);

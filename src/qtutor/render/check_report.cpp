@@ -32,20 +32,9 @@ Expr leaf(const StudentAnswer& read, std::size_t i) {
 }
 
 Expr laid_out(const StudentAnswer& read) {
-    if (read.values.size() != answer_value_count(read.shape)) {
-        throw std::logic_error("read_expression: the values do not fit the shape");
-    }
     std::vector<Expr> leaves;
-    for (std::size_t i = 0; i < read.values.size(); ++i) leaves.push_back(leaf(read, i));
-    switch (read.shape) {
-    case AnswerShape::Scalar: return leaves[0];
-    case AnswerShape::Angle: return ex::degrees(leaves[0]);
-    case AnswerShape::Quaternion: return ex::quaternion(std::move(leaves));
-    case AnswerShape::Vector: return ex::vector(std::move(leaves));
-    case AnswerShape::Matrix: return ex::matrix(3, 3, std::move(leaves));
-    case AnswerShape::Parts: return ex::list({leaves[0], ex::vector({leaves[1], leaves[2], leaves[3]})});
-    }
-    throw std::logic_error("read_expression: unknown shape");
+    for (std::size_t k = 0; k < read.values.size(); ++k) leaves.push_back(leaf(read, k));
+    return shaped_literal(read.shape, std::move(leaves));
 }
 
 // The label of a displayed answer "q₁q₂ = …": the first item of its chain.
