@@ -5,6 +5,7 @@
 
 #include "qtutor/core/kind.hpp"
 #include "qtutor/render/answer_display.hpp"
+#include "qtutor/render/content_catalog.hpp"
 #include "qtutor/render/json_renderer.hpp"
 #include "qtutor/render/prompt_renderer.hpp"
 
@@ -29,19 +30,6 @@ std::vector<std::string_view> operand_names(const Problem& problem) {
     const auto forms = operand_forms(kind_info(problem.kind));
     if (forms.size() > 1 && problem.quaternions.empty()) return forms.back();
     return forms.front();
-}
-
-std::string_view placeholder_of(std::string_view usage_name) {
-    if (usage_name == "Q") return "q";
-    if (usage_name == "Q1") return "q1";
-    if (usage_name == "Q2") return "q2";
-    if (usage_name == "A") return "a";
-    if (usage_name == "B") return "b";
-    if (usage_name == "REAL") return "real";
-    if (usage_name == "AXIS") return "axis";
-    if (usage_name == "ANGLE") return "angle";
-    if (usage_name == "VECTOR") return "v";
-    throw std::logic_error("unknown operand name in a usage string: " + std::string(usage_name));
 }
 
 // Decimal tolerance a checker applies to approximate answers: angles in degrees
@@ -76,7 +64,7 @@ std::vector<std::string> solve_operands(const Problem& problem) {
     options.rationalize = false;
     std::vector<std::string> out;
     for (const std::string_view name : operand_names(problem)) {
-        const std::string_view placeholder = placeholder_of(name);
+        const std::string_view placeholder = placeholder_of_operand(name);
         if (placeholder == "angle") {
             if (!problem.angle) throw std::logic_error("the problem has no angle");
             // A bare number is read as degrees.

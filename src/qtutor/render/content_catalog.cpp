@@ -361,32 +361,29 @@ const SectionSpec& section_of(Kind kind) {
 
 std::span<const std::string_view> placeholder_names() { return all_placeholders; }
 
+std::string_view placeholder_of_operand(std::string_view usage_name) {
+    if (usage_name == "Q") return "q";
+    if (usage_name == "Q1") return "q1";
+    if (usage_name == "Q2") return "q2";
+    if (usage_name == "A") return "a";
+    if (usage_name == "B") return "b";
+    if (usage_name == "REAL") return "real";
+    if (usage_name == "AXIS") return "axis";
+    if (usage_name == "ANGLE") return "angle";
+    if (usage_name == "VECTOR") return "v";
+    throw std::logic_error("unknown operand name in a usage string: " + std::string(usage_name));
+}
+
 std::vector<std::string_view> placeholders_for(Kind kind, OperandForm form) {
-    if (form == OperandForm::AxisAngle) {
-        if (kind == Kind::Rotate) return {"angle", "axis", "v"};
-        return {};
+    // Derived from the kind's usage string, so prompts and `qtutor solve` agree.
+    const auto forms = operand_forms(kind_info(kind));
+    if (form == OperandForm::AxisAngle && forms.size() < 2) return {};
+    std::vector<std::string_view> names;
+    for (const auto usage_name : form == OperandForm::AxisAngle ? forms.back() : forms.front()) {
+        names.push_back(placeholder_of_operand(usage_name));
     }
-    switch (kind) {
-        case Kind::Parts:
-        case Kind::Norm:
-        case Kind::Length:
-        case Kind::Normalize:
-        case Kind::Conjugate:
-        case Kind::Inverse:
-        case Kind::Matrix: return {"q"};
-        case Kind::Dot:
-        case Kind::Add:
-        case Kind::Product:
-        case Kind::Angle: return {"q1", "q2"};
-        case Kind::Combine: return {"a", "b", "q1", "q2"};
-        case Kind::FromParts: return {"real", "v"};
-        case Kind::Vector: return {"v"};
-        case Kind::Rotation:
-        case Kind::Exp:
-        case Kind::Rodrigues: return {"angle", "axis"};
-        case Kind::Rotate: return {"q", "v"};
-    }
-    return {};
+    std::sort(names.begin(), names.end());
+    return names;
 }
 
 std::vector<std::string_view> prompt_placeholders(std::string_view prompt) {

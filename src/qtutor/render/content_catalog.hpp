@@ -45,6 +45,10 @@ const SectionSpec& section_of(Kind kind);
 // Every placeholder name a prompt may use: q q1 q2 a b real v axis angle.
 std::span<const std::string_view> placeholder_names();
 
+// The placeholder that stands for an operand of a usage string: Q1 → q1,
+// VECTOR → v, ANGLE → angle. Throws std::logic_error for an unknown name.
+std::string_view placeholder_of_operand(std::string_view usage_name);
+
 // The placeholders a prompt of the kind must name, exactly, for the operand form
 // (rotate: Standard {q} {v}, AxisAngle {axis} {angle} {v}); sorted by name.
 // Empty when the kind has no such form.
