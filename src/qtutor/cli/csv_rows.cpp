@@ -1,5 +1,6 @@
 #include "qtutor/cli/csv_rows.hpp"
 
+#include <fstream>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -9,7 +10,9 @@
 // The library copies file names with strncpy into a buffer of the same size
 // and terminates them itself; GCC's truncation warning about it is noise.
 #pragma GCC diagnostic push
+#if defined(__GNUC__) && !defined(__clang__) // clang has no such warning (the fuzzers are built with it)
 #pragma GCC diagnostic ignored "-Wstringop-truncation"
+#endif
 #include <libfccp/csv.h>
 #pragma GCC diagnostic pop
 
@@ -40,14 +43,13 @@ bool is_row_error(const io::error::base& e) {
 } // namespace
 
 template <std::size_t N>
-void read_csv_rows(const std::filesystem::path& path, const std::array<std::string, N>& columns,
+void read_csv_rows(std::istream& in, const std::string& name, const std::array<std::string, N>& columns,
                    const std::function<void(unsigned line, CsvFields<N>& fields)>& on_row,
                    const std::function<void(unsigned line, const std::string& message)>& on_bad_row) {
-    if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("{}: no such file", path.string()));
     try {
         io::CSVReader<N, io::trim_chars<' ', '\t'>, io::double_quote_escape<',', '"'>, io::throw_on_overflow,
                       io::empty_line_comment>
-            reader(path.string());
+            reader(name, in);
         std::apply([&](const auto&... names) { reader.read_header(io::ignore_extra_column, names...); }, columns);
         CsvFields<N> fields;
         for (;;) {
@@ -68,6 +70,22 @@ void read_csv_rows(const std::filesystem::path& path, const std::array<std::stri
     }
 }
 
+template <std::size_t N>
+void read_csv_rows(const std::filesystem::path& path, const std::array<std::string, N>& columns,
+                   const std::function<void(unsigned line, CsvFields<N>& fields)>& on_row,
+                   const std::function<void(unsigned line, const std::string& message)>& on_bad_row) {
+    if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("{}: no such file", path.string()));
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(fmt::format("{}: cannot be opened", path.string()));
+    read_csv_rows<N>(in, path.string(), columns, on_row, on_bad_row);
+}
+
+template void read_csv_rows<2>(std::istream&, const std::string&, const std::array<std::string, 2>&,
+                               const std::function<void(unsigned, CsvFields<2>&)>&,
+                               const std::function<void(unsigned, const std::string&)>&);
+template void read_csv_rows<3>(std::istream&, const std::string&, const std::array<std::string, 3>&,
+                               const std::function<void(unsigned, CsvFields<3>&)>&,
+                               const std::function<void(unsigned, const std::string&)>&);
 template void read_csv_rows<2>(const std::filesystem::path&, const std::array<std::string, 2>&,
                                const std::function<void(unsigned, CsvFields<2>&)>&,
                                const std::function<void(unsigned, const std::string&)>&);

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <istream>
 #include <string>
 
 namespace qtutor::cli {
@@ -26,6 +27,19 @@ void read_csv_rows(const std::filesystem::path& path, const std::array<std::stri
                    const std::function<void(unsigned line, CsvFields<N>& fields)>& on_row,
                    const std::function<void(unsigned line, const std::string& message)>& on_bad_row = {});
 
+// As above, from a stream; `name` stands for the file in messages. The file
+// version opens the file and reads it through this one.
+template <std::size_t N>
+void read_csv_rows(std::istream& in, const std::string& name, const std::array<std::string, N>& columns,
+                   const std::function<void(unsigned line, CsvFields<N>& fields)>& on_row,
+                   const std::function<void(unsigned line, const std::string& message)>& on_bad_row = {});
+
+extern template void read_csv_rows<2>(std::istream&, const std::string&, const std::array<std::string, 2>&,
+                                      const std::function<void(unsigned, CsvFields<2>&)>&,
+                                      const std::function<void(unsigned, const std::string&)>&);
+extern template void read_csv_rows<3>(std::istream&, const std::string&, const std::array<std::string, 3>&,
+                                      const std::function<void(unsigned, CsvFields<3>&)>&,
+                                      const std::function<void(unsigned, const std::string&)>&);
 extern template void read_csv_rows<2>(const std::filesystem::path&, const std::array<std::string, 2>&,
                                       const std::function<void(unsigned, CsvFields<2>&)>&,
                                       const std::function<void(unsigned, const std::string&)>&);

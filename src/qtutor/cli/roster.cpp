@@ -1,5 +1,6 @@
 #include "qtutor/cli/roster.hpp"
 
+#include <fstream>
 #include <map>
 
 #include <fmt/format.h>
@@ -9,21 +10,28 @@
 
 namespace qtutor::cli {
 
-std::vector<RosterEntry> read_roster(const std::filesystem::path& path) {
+std::vector<RosterEntry> read_roster(std::istream& in, const std::string& file_name) {
     std::vector<RosterEntry> roster;
     std::map<std::string, unsigned> first_line_of;
-    read_csv_rows<2>(path, {"id", "name"}, [&](unsigned line, CsvFields<2>& fields) {
+    read_csv_rows<2>(in, file_name, {"id", "name"}, [&](unsigned line, CsvFields<2>& fields) {
         auto& [id, name] = fields;
-        if (id.empty()) throw Error(fmt::format("{}:{}: empty student id", path.string(), line));
+        if (id.empty()) throw Error(fmt::format("{}:{}: empty student id", file_name, line));
         const auto [it, inserted] = first_line_of.emplace(id, line);
         if (!inserted) {
-            throw Error(fmt::format("{}:{}: duplicate student id '{}' (first on line {})", path.string(), line, id,
+            throw Error(fmt::format("{}:{}: duplicate student id '{}' (first on line {})", file_name, line, id,
                                     it->second));
         }
         roster.push_back({std::move(id), std::move(name)});
     });
-    if (roster.empty()) throw Error(fmt::format("{}: the roster has no students", path.string()));
+    if (roster.empty()) throw Error(fmt::format("{}: the roster has no students", file_name));
     return roster;
+}
+
+std::vector<RosterEntry> read_roster(const std::filesystem::path& path) {
+    if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("{}: no such file", path.string()));
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(fmt::format("{}: cannot be opened", path.string()));
+    return read_roster(in, path.string());
 }
 
 } // namespace qtutor::cli

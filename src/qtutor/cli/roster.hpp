@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -16,5 +17,8 @@ struct RosterEntry {
 // order. Throws qtutor::Error naming the file and line for a missing column,
 // an empty id, a duplicate id or an empty roster.
 std::vector<RosterEntry> read_roster(const std::filesystem::path& path);
+
+// As above, from a stream; `name` stands for the file in messages.
+std::vector<RosterEntry> read_roster(std::istream& in, const std::string& name);
 
 } // namespace qtutor::cli

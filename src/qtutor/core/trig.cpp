@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "qtutor/core/checked_int.hpp"
 #include "qtutor/core/errors.hpp"
 
 namespace qtutor {
@@ -44,18 +45,48 @@ std::optional<Exact> exact_cos(const Rational& degrees) {
 
 std::optional<Exact> exact_sin(const Rational& degrees) { return exact_cos(Rational(90) - degrees); }
 
+namespace {
+
+// Beyond this many degrees an approximate angle is refused: the rounding of
+// its conversion from radians (relative 1e-16) would show in the 4 decimals
+// of its cosine.
+constexpr double max_approximate_degrees = 1e10;
+
+// The angle reduced to [0°, 360°) in radians, for std::cos and std::sin. An
+// exact number of degrees p/q is reduced exactly (p mod 360q): 10^18° is 280°,
+// not what the double 10^18·π/180 would make of it.
+double reduced_radians(const Angle& angle) {
+    double degrees = 0;
+    if (angle.degrees.is_exact() && angle.degrees.exact().is_rational()) {
+        const Rational& r = angle.degrees.exact().rational();
+        const Int128 turn = static_cast<Int128>(360) * r.den();
+        Int128 rest = static_cast<Int128>(r.num()) % turn;
+        if (rest < 0) rest += turn;
+        degrees = static_cast<double>(static_cast<long double>(rest) / static_cast<long double>(r.den()));
+    } else {
+        const double d = angle.degrees.to_double();
+        if (!(std::fabs(d) <= max_approximate_degrees)) {
+            throw OverflowError("angle too large for an accurate approximate cosine and sine (at most 10^10 degrees)");
+        }
+        degrees = std::fmod(d, 360.0);
+    }
+    return degrees * std::numbers::pi / 180.0;
+}
+
+} // namespace
+
 Number cos_of(const Angle& angle) {
     if (angle.degrees.is_exact() && angle.degrees.exact().is_rational()) {
         if (auto c = exact_cos(angle.degrees.exact().rational())) return *c;
     }
-    return Number::approximate(std::cos(angle.radians()));
+    return Number::approximate(std::cos(reduced_radians(angle)));
 }
 
 Number sin_of(const Angle& angle) {
     if (angle.degrees.is_exact() && angle.degrees.exact().is_rational()) {
         if (auto s = exact_sin(angle.degrees.exact().rational())) return *s;
     }
-    return Number::approximate(std::sin(angle.radians()));
+    return Number::approximate(std::sin(reduced_radians(angle)));
 }
 
 std::optional<Rational> exact_acos(const Exact& x) {

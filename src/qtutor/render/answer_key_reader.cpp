@@ -313,6 +313,11 @@ public:
 
     bool key(string_t& k) override {
         Frame& top = m_frames.back();
+        // nlohmann would keep the last of two equal members silently: a key
+        // with "points" twice was not written by qtutor.
+        if (top.role != Role::Skip && !top.keys.insert(k).second) {
+            fail(child_path("." + k), "a second member of this name in the same object");
+        }
         top.key = k;
         if (top.role == Role::Root) m_root_keys.insert(k);
         if (top.role == Role::Variant) {
@@ -366,6 +371,7 @@ private:
         std::string key;  // objects: the key of the member being read
         std::size_t count = 0; // arrays: elements so far
         bool is_array = false;
+        std::set<std::string> keys; // objects that are read: the members so far
     };
 
     [[noreturn]] void fail(const std::string& where, const std::string& what) const {
@@ -407,6 +413,12 @@ private:
             if (top.key == "variants") {
                 if (!array) fail(child_path("." + top.key), "expected an array of variants");
                 return Role::Variants;
+            }
+            // The root's scalars are read as they stream by; an object or array there is not skipped quietly.
+            if (container && (top.key == "version" || top.key == "title")) {
+                fail(child_path("." + top.key), fmt::format("expected {}, found {}",
+                                                            top.key == "version" ? "an integer" : "a string",
+                                                            array ? "an array" : "an object"));
             }
             return Role::Skip;
         case Role::Variants:
@@ -452,7 +464,7 @@ private:
         const bool array = container.is_array();
         if (m_frames.empty()) {
             if (array) fail("", "expected an object (an answer key), found an array");
-            m_frames.push_back({Role::Root, "", "", 0, false});
+            m_frames.push_back({Role::Root, "", "", 0, false, {}});
             return true;
         }
         if (m_frames.size() >= max_depth) fail(path(4), fmt::format("nested deeper than {} levels", max_depth));
@@ -482,7 +494,7 @@ private:
             }
             ++m_capture_depth;
         }
-        m_frames.push_back({role, step, "", 0, array});
+        m_frames.push_back({role, step, "", 0, array, {}});
         return true;
     }
 
@@ -530,6 +542,7 @@ private:
         if (key == "title") {
             if (!value.is_string()) fail("title", fmt::format("expected a string, found {}", type_name(value)));
             m_title = value.get<std::string>();
+            if (m_title.size() > max_name_length) fail("title", fmt::format("longer than {} bytes", max_name_length));
         }
     }
 

@@ -45,7 +45,8 @@ void check_keys(const Json& object, const std::string& path, std::initializer_li
                 std::initializer_list<std::string_view> optional = {}) {
     if (!object.is_object()) bad(path, "expected an object");
     for (const auto& [key, value] : object.items()) {
-        const auto known = [&key](std::initializer_list<std::string_view> keys) {
+        // An init-capture: clang 14 (the fuzzers' compiler) cannot capture a structured binding.
+        const auto known = [&key = key](std::initializer_list<std::string_view> keys) {
             return std::find(keys.begin(), keys.end(), key) != keys.end();
         };
         if (!known(required) && !known(optional)) bad(path, "unknown key \"" + key + "\"");
