@@ -62,7 +62,7 @@ int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err)
                                 item_list(variant)));
     }
     const CheckableItem checkable = key.checkable(*item);
-    const CheckResult result = check_answer(checkable.problem(), checkable.expected(), options.answer, checkable.policy());
+    const CheckResult result = check_answer(checkable.solution, options.answer, checkable.policy());
 
     if (options.format == "json") {
         nlohmann::json report = check_result_json(result, checkable.solution, options.show_steps);

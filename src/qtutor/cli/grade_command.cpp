@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <functional>
 #include <vector>
 
@@ -90,6 +91,14 @@ int run_grade(const GradeOptions& options, std::ostream& out, std::ostream& err)
         ++bad_rows;
         err << fmt::format("qtutor: warning: {}:{}: {}\n", answers_name, line, message);
     };
+    // Each item solved once however many answer it (every student of a key made
+    // without a roster has the same items); bounded, for a roster key's many items.
+    std::unordered_map<const KeyItem*, CheckableItem> solved;
+    auto checkable = [&](const KeyItem& key_item) -> const CheckableItem& {
+        if (const auto it = solved.find(&key_item); it != solved.end()) return it->second;
+        if (solved.size() >= 256) solved.clear();
+        return solved.emplace(&key_item, key.checkable(key_item)).first->second;
+    };
     read_csv_rows<3>(
         options.answers, {"student_id", "item", "answer"},
         [&](unsigned line, CsvFields<3>& fields) {
@@ -105,8 +114,8 @@ int run_grade(const GradeOptions& options, std::ostream& out, std::ostream& err)
                                               item_id, entry.line));
             }
             if (blank(answer)) return; // an empty answer is no answer
-            const CheckableItem item = key.checkable(book.item(*found.slot));
-            book.record(*found.slot, check_answer(item.problem(), item.expected(), answer, item.policy()), line);
+            const CheckableItem& item = checkable(book.item(*found.slot));
+            book.record(*found.slot, check_answer(item.solution, answer, item.policy()), line);
             ++graded;
         },
         [&](unsigned line, const std::string& message) {

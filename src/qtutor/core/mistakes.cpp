@@ -211,8 +211,9 @@ void matrix_mistakes(Collector& c, const Matrix3& right, const std::string& pref
 
 std::span<const std::string_view> all_mistake_keys() { return keys; }
 
-std::vector<Mistake> common_mistakes(const Problem& p) {
-    const Answer right = solve(p).answer;
+std::vector<Mistake> common_mistakes(const Problem& p) { return common_mistakes(p, solve(p).answer); }
+
+std::vector<Mistake> common_mistakes(const Problem& p, const Answer& right) {
     const bool rotation = p.kind == Kind::Rotation || p.kind == Kind::Exp;
     Collector c(right.values, right.shape, rotation);
     const auto& qs = p.quaternions;

@@ -29,6 +29,10 @@ struct Mistake {
 // OverflowError only when the problem itself cannot be solved.
 std::vector<Mistake> common_mistakes(const Problem& problem);
 
+// As above, for a problem already solved: `right` is solve(problem).answer, which
+// is then not computed again. Throws MathError or OverflowError as above.
+std::vector<Mistake> common_mistakes(const Problem& problem, const Answer& right);
+
 // Every key common_mistakes can return, for every kind.
 std::span<const std::string_view> all_mistake_keys();
 

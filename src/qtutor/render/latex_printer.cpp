@@ -81,12 +81,18 @@ private:
     std::string breaking(bool top) const { return top && m_options.latex_breaks ? " \\allowbreak " : " "; }
 
     static std::string surd(std::int64_t coefficient, std::int64_t radicand) {
-        if (radicand == 1) return fmt::format("{}", coefficient);
+        if (radicand == 1) return std::to_string(coefficient);
         if (coefficient == 1) return fmt::format("\\sqrt{{{}}}", radicand);
         return fmt::format("{}\\sqrt{{{}}}", coefficient, radicand);
     }
 
     Piece number(const Number& n, NumberForm form) const {
+        if (const auto integer = exact_integer(n)) {
+            Piece piece;
+            piece.negative = *integer < 0;
+            piece.text = piece.negative ? "-" + std::to_string(-*integer) : std::to_string(*integer);
+            return piece;
+        }
         const NumberLayout layout = layout_number(n, form, m_options, m_degrees_depth > 0);
         Piece piece;
         piece.negative = layout.negative;

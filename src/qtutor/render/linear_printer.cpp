@@ -155,12 +155,18 @@ private:
 
     // c√s with c = 1 written as √s alone.
     std::string surd(std::int64_t coefficient, std::int64_t radicand) const {
-        if (radicand == 1) return fmt::format("{}", coefficient);
+        if (radicand == 1) return std::to_string(coefficient);
         if (coefficient == 1) return root_of(radicand);
         return fmt::format("{}{}{}", coefficient, m_tokens.times_root, root_of(radicand));
     }
 
     Piece number(const Number& n, NumberForm form) {
+        if (const auto integer = exact_integer(n)) {
+            Piece piece;
+            piece.negative = *integer < 0;
+            piece.text = piece.negative ? minus() + std::to_string(-*integer) : std::to_string(*integer);
+            return piece;
+        }
         const NumberLayout layout = layout_number(n, form, m_options, m_degrees_depth > 0);
         Piece piece;
         piece.negative = layout.negative;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 
 #include <fmt/format.h>
@@ -48,6 +49,16 @@ std::optional<std::string> terminating_decimal(const Rational& r) {
 }
 
 } // namespace
+
+std::optional<std::int64_t> exact_integer(const Number& n) {
+    if (!n.is_exact()) return std::nullopt;
+    const auto& terms = n.exact().terms();
+    if (terms.empty()) return 0;
+    if (terms.size() != 1 || terms[0].radicand != 1 || !terms[0].coefficient.is_integer()) return std::nullopt;
+    const std::int64_t value = terms[0].coefficient.num();
+    if (value == std::numeric_limits<std::int64_t>::min()) return std::nullopt; // layout_number reports its overflow
+    return value;
+}
 
 NumberLayout layout_number(const Number& n, NumberForm form, const PrintOptions& options, bool in_degrees) {
     if (!n.is_exact()) return decimal_layout(n.to_double(), in_degrees ? options.degree_decimals : options.decimals);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,5 +35,10 @@ struct NumberLayout {
 // in_degrees, where exact terminating fractions print as decimals too: 22.5).
 // Throws OverflowError when a common denominator does not fit 64 bits.
 NumberLayout layout_number(const Number& n, NumberForm form, const PrintOptions& options, bool in_degrees);
+
+// n's value when it is an exact integer other than the most negative int64 (the
+// printers' fast path: most numbers in the steps are small integers, and they
+// print the same in every form); otherwise nothing.
+std::optional<std::int64_t> exact_integer(const Number& n);
 
 } // namespace qtutor::detail
