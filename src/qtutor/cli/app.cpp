@@ -8,6 +8,7 @@
 #include "qtutor/cli/check_command.hpp"
 #include "qtutor/cli/error_report.hpp"
 #include "qtutor/cli/grade_command.hpp"
+#include "qtutor/cli/practice_command.hpp"
 #include "qtutor/cli/sheet_command.hpp"
 #include "qtutor/cli/solve_command.hpp"
 #include "qtutor/core/errors.hpp"
@@ -25,6 +26,7 @@ int run(int argc, char** argv) {
     setup_sheet(app, &status);
     setup_check(app, &status);
     setup_grade(app, &status);
+    setup_practice(app, &status);
 
     try {
         app.parse(argc, argv);

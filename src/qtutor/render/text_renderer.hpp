@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "qtutor/core/solution.hpp"
 #include "qtutor/render/expr_printer.hpp"
@@ -15,5 +16,12 @@ namespace qtutor {
 // does not know.
 std::string render_text(const Solution& solution, const PrintOptions& options = {},
                         const PhraseSource& phrases = catalog_phrase);
+
+// The steps of render_text one at a time, in the order it prints them (1., 2.,
+// 2.1, 2.2, 3.): each block is exactly the lines render_text prints for that
+// step, without its substeps, so that `qtutor practice` hints are the steps
+// `qtutor solve` shows. Throws like render_text.
+std::vector<std::string> render_text_steps(const Solution& solution, const PrintOptions& options = {},
+                                           const PhraseSource& phrases = catalog_phrase);
 
 } // namespace qtutor
