@@ -5,6 +5,8 @@
 #include "qtutor/core/solvers/answer.hpp"
 #include "qtutor/core/solvers/literals.hpp"
 #include "qtutor/render/content_catalog.hpp"
+#include "qtutor/render/html_renderer.hpp"
+#include "qtutor/render/html_text.hpp"
 #include "qtutor/render/latex_text.hpp"
 #include "qtutor/render/markdown_renderer.hpp"
 
@@ -39,6 +41,7 @@ std::string math(const Expr& e, PromptSyntax syntax, const PrintOptions& options
         return "$" + print(e, Syntax::Latex, markdown) + "$";
     }
     case PromptSyntax::Latex: return "$" + print(e, Syntax::Latex, options) + "$";
+    case PromptSyntax::Html: return html_math(e, options);
     }
     throw std::logic_error("unknown prompt syntax");
 }
@@ -48,6 +51,7 @@ std::string words(std::string_view text, PromptSyntax syntax) {
     case PromptSyntax::Unicode: return std::string(text);
     case PromptSyntax::Markdown: return markdown_inline_text(text);
     case PromptSyntax::Latex: return latex_text(text);
+    case PromptSyntax::Html: return html_text(text);
     }
     throw std::logic_error("unknown prompt syntax");
 }

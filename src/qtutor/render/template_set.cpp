@@ -142,8 +142,8 @@ TemplateSet TemplateSet::from_directory(const fs::path& directory) {
     std::sort(files.begin(), files.end());
     for (const fs::path& path : files) {
         const std::string name = path.lexically_relative(directory).generic_string();
-        if (!name.starts_with("md/") && !name.starts_with("tex/")) {
-            throw Error(path.string() + ": templates go in md/ or tex/ (for example md/worksheet.mustache)");
+        if (!name.starts_with("md/") && !name.starts_with("tex/") && !name.starts_with("html/")) {
+            throw Error(path.string() + ": templates go in md/, tex/ or html/ (for example md/worksheet.mustache)");
         }
         std::string text = read_file(path);
         check_parses(text, path.string());

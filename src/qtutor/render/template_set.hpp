@@ -23,10 +23,10 @@ public:
     static TemplateSet built_in();
 
     // The built-in templates, with every *.mustache file found under `directory`
-    // (as md/NAME.mustache or tex/NAME.mustache) in place of the built-in one of
+    // (as md/NAME.mustache, tex/NAME.mustache or html/NAME.mustache) in place of the built-in one of
     // the same name, or added as a new partial. Throws qtutor::Error naming the
-    // file for a missing directory, an unreadable file, a file outside md/ and
-    // tex/, or a template that does not parse (with kainjow's message).
+    // file for a missing directory, an unreadable file, a file outside md/,
+    // tex/ and html/, or a template that does not parse (with kainjow's message).
     static TemplateSet from_directory(const std::filesystem::path& directory);
 
     // The text of the template `name`. Throws qtutor::Error for an unknown name.
