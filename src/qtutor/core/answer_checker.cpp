@@ -171,8 +171,21 @@ CheckPolicy default_check_policy(Kind kind) {
 
 std::span<const std::string_view> all_note_keys() { return notes; }
 
-CheckResult check_answer(const Problem& problem, const Answer& expected, std::string_view student_text,
-                         const CheckPolicy& policy) {
+double decimal_tolerance(const Number& expected, const CheckPolicy& policy) {
+    const double e = expected.to_double();
+    double half_unit = 0;
+    if (e != 0 && std::isfinite(e)) {
+        half_unit = 0.5 * std::pow(10.0, leading_exponent(expected) - policy.significant_figures + 1);
+    }
+    return std::max(half_unit, policy.absolute_tolerance);
+}
+
+namespace {
+
+// check_answer's work; `solved` is solve(problem).answer when the caller has it
+// (the mistakes are then computed without solving the problem again).
+CheckResult check_answer_with(const Problem& problem, const Answer& expected, std::string_view student_text,
+                              const CheckPolicy& policy, const Answer* solved) {
     const AnswerShape shape = expected.shape;
     if (expected.values.size() != answer_value_count(shape)) {
         throw std::invalid_argument("check_answer: the expected answer has " + std::to_string(expected.values.size()) +
@@ -180,7 +193,7 @@ CheckResult check_answer(const Problem& problem, const Answer& expected, std::st
     }
     std::vector<Mistake> mistakes;
     try {
-        mistakes = common_mistakes(problem);
+        mistakes = solved ? common_mistakes(problem, *solved) : common_mistakes(problem);
     } catch (const Error&) {
         // a problem the solver cannot do has no mistakes to name; the answer is still checked
     }
@@ -250,6 +263,17 @@ CheckResult check_answer(const Problem& problem, const Answer& expected, std::st
         }
     }
     return result;
+}
+
+} // namespace
+
+CheckResult check_answer(const Problem& problem, const Answer& expected, std::string_view student_text,
+                         const CheckPolicy& policy) {
+    return check_answer_with(problem, expected, student_text, policy, nullptr);
+}
+
+CheckResult check_answer(const Solution& solution, std::string_view student_text, const CheckPolicy& policy) {
+    return check_answer_with(solution.problem, solution.answer, student_text, policy, &solution.answer);
 }
 
 } // namespace qtutor

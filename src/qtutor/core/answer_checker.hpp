@@ -87,7 +87,19 @@ struct CheckResult {
 CheckResult check_answer(const Problem& problem, const Answer& expected, std::string_view student_text,
                          const CheckPolicy& policy);
 
+// The same check against a solution of solve(): its problem and answer, with the
+// common mistakes computed from that answer instead of solving the problem again
+// (graders check many answers). Throws as above.
+CheckResult check_answer(const Solution& solution, std::string_view student_text, const CheckPolicy& policy);
+
 // Every note key check_answer can give.
 std::span<const std::string_view> all_note_keys();
+
+// How far from `expected` a decimal may lie and still count under rules 2 and 3
+// above, for a question that can only state one interval (Moodle's numerical
+// answers): the larger of the policy's absolute tolerance and half a unit of
+// expected's significant_figures-th significant figure; 0 for a zero expected
+// without an absolute tolerance (only 0 itself counts).
+double decimal_tolerance(const Number& expected, const CheckPolicy& policy);
 
 } // namespace qtutor

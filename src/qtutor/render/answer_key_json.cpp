@@ -1,7 +1,9 @@
 #include "qtutor/render/answer_key_json.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 
 #include "qtutor/core/kind.hpp"
 #include "qtutor/render/answer_display.hpp"
@@ -32,21 +34,14 @@ std::vector<std::string_view> operand_names(const Problem& problem) {
     return forms.front();
 }
 
-// Decimal tolerance a checker applies to approximate answers: angles in degrees
-// are written with fewer places than other values.
-json tolerance(const Answer& answer, bool approximate) {
-    json out{{"significant_figures", 3}};
-    if (approximate) out["absolute"] = answer.shape == AnswerShape::Angle ? 0.05 : 0.001;
-    return out;
-}
-
-json check(const Solution& solution, bool approximate) {
-    const Kind kind = solution.problem.kind;
+json check(const Solution& solution) {
+    const CheckPolicy policy = answer_key_policy(solution);
+    json tolerance{{"significant_figures", policy.significant_figures}};
+    if (policy.absolute_tolerance > 0) tolerance["absolute"] = policy.absolute_tolerance;
     return {{"shape", answer_shape_name(solution.answer.shape)},
             {"components", answer_value_count(solution.answer.shape)},
-            {"tolerance", tolerance(solution.answer, approximate)},
-            // q and −q are the same rotation.
-            {"accept_negated", kind == Kind::Rotation || kind == Kind::Exp}};
+            {"tolerance", std::move(tolerance)},
+            {"accept_negated", policy.accept_negated}};
 }
 
 json student_json(const SheetVariant& variant) {
@@ -55,6 +50,21 @@ json student_json(const SheetVariant& variant) {
 }
 
 } // namespace
+
+CheckPolicy answer_key_policy(const Solution& solution) {
+    CheckPolicy policy;
+    policy.significant_figures = 3;
+    // Decimal tolerance a checker applies to approximate answers: angles in degrees
+    // are written with fewer places than other values.
+    const auto& values = solution.answer.values;
+    if (std::any_of(values.begin(), values.end(), [](const Number& n) { return !n.is_exact(); })) {
+        policy.absolute_tolerance = solution.answer.shape == AnswerShape::Angle ? 0.05 : 0.001;
+    }
+    // q and −q are the same rotation.
+    const Kind kind = solution.problem.kind;
+    policy.accept_negated = kind == Kind::Rotation || kind == Kind::Exp;
+    return policy;
+}
 
 std::vector<std::string> solve_operands(const Problem& problem) {
     // Enough places that an approximate operand reads back to the same value within
@@ -78,7 +88,8 @@ std::vector<std::string> solve_operands(const Problem& problem) {
 
 json answer_key_item(const SolvedExercise& item, int number, const PrintOptions& options, int points) {
     const Exercise& exercise = item.exercise;
-    const json solution = solution_json(item.solution, options);
+    // Its members are moved into the item, not copied: the steps are most of a key.
+    json solution = solution_json(item.solution, options);
     json operand_list = json::array();
     for (const auto name : operand_names(exercise.problem)) operand_list.push_back(std::string(name));
 
@@ -88,18 +99,18 @@ json answer_key_item(const SolvedExercise& item, int number, const PrintOptions&
     out["section"] = item_section(exercise);
     out["kind"] = std::string(kind_info(exercise.problem.kind).name);
     out["points"] = points;
-    out["title"] = solution.at("title");
+    out["title"] = std::move(solution.at("title"));
     out["parameters"] = {{"operand_names", std::move(operand_list)},
                          {"operands", solve_operands(exercise.problem)},
                          {"prompt_index", exercise.prompt}};
     out["prompt"] = {{"text", render_prompt(exercise, PromptSyntax::Unicode, options)},
                      {"markdown", render_prompt(exercise, PromptSyntax::Markdown, options)},
                      {"latex", render_prompt(exercise, PromptSyntax::Latex, options)}};
-    out["given"] = solution.at("given");
-    out["answer"] = solution.at("answer");
-    out["steps"] = solution.at("steps");
-    out["notes"] = solution.at("notes");
-    out["check"] = check(item.solution, solution.at("answer").at("approximate").get<bool>());
+    out["given"] = std::move(solution.at("given"));
+    out["answer"] = std::move(solution.at("answer"));
+    out["steps"] = std::move(solution.at("steps"));
+    out["notes"] = std::move(solution.at("notes"));
+    out["check"] = check(item.solution);
     return out;
 }
 

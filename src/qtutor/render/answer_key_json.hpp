@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "qtutor/core/answer_checker.hpp"
 #include "qtutor/render/expr_printer.hpp"
 #include "qtutor/render/sheet_documents.hpp"
 
@@ -53,6 +54,12 @@ private:
 // and what a checker needs ("check": shape, components, tolerance,
 // accept_negated). Throws std::logic_error like solution_json.
 nlohmann::json answer_key_item(const SolvedExercise& item, int number, const PrintOptions& options = {}, int points = 1);
+
+// How the key's item for this solution wants answers checked (its "check"):
+// 3 significant figures; an absolute tolerance when an answer value is
+// approximate (0.05° for angles, 0.001 otherwise); −q accepted for the
+// rotation and exp kinds.
+CheckPolicy answer_key_policy(const Solution& solution);
 
 // The operands of the problem as ASCII texts in the order of its kind's usage
 // string (rotate: Q VECTOR or AXIS ANGLE VECTOR, whichever the problem has),
