@@ -12,6 +12,19 @@ endif()
 option(QTUTOR_BUILD_TESTS "Build the test suite" ON)
 option(QTUTOR_WERROR "Treat warnings as errors" OFF)
 option(QTUTOR_FUZZ "Build the libFuzzer harnesses (clang only; see scripts/fuzz)" OFF)
+option(QTUTOR_BENCHMARKS "Build the Google Benchmark executables (benchmarks/, run by scripts/bench)" OFF)
+option(QTUTOR_SANITIZE "Build every target with AddressSanitizer and UndefinedBehaviorSanitizer (the asan preset)" OFF)
+
+# For every target, tests and the qtutor binary they run alike: the first
+# report stops the program (a test cannot pass over it).
+if(QTUTOR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  # GCC's instrumentation makes -Wmaybe-uninitialized report std::regex and std::function falsely.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
 
 # Every target of ours links this to get the same warnings.
 add_library(qtutor_warnings INTERFACE)
@@ -30,13 +43,20 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(KainjowMustache REQUIRED)
 find_package(Fccp REQUIRED)
+# Line editing and history at the `qtutor practice` prompt (Debian libedit-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Libedit REQUIRED IMPORTED_TARGET libedit)
 
 add_subdirectory(content)
 add_subdirectory(templates)
+add_subdirectory(katex)
 add_subdirectory(src/qtutor/core)
 add_subdirectory(src/qtutor/render)
 add_subdirectory(src/qtutor/cli)
 add_subdirectory(fuzz)
+if(QTUTOR_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
 
 if(QTUTOR_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,10 @@
 # The document templates (kainjow mustache), compiled into the program so that
 # `qtutor sheet` runs from anywhere; `--templates DIR` overrides them file by file.
 set(QTUTOR_TEMPLATE_FILES
+  html/answer-key.mustache
+  html/script.mustache
+  html/style.mustache
+  html/worksheet.mustache
   md/answer-key.mustache
   md/worksheet.mustache
   tex/answer-key.mustache

@@ -24,6 +24,7 @@ set(QTUTOR_TEST_CORE_CHECKING_SOURCES
   core/test_answer_checker.cpp
   core/test_answer_reader.cpp
   core/test_mistakes.cpp
+  core/test_practice_session.cpp
 )
 add_executable(test_core ${QTUTOR_TEST_CORE_SOURCES} ${QTUTOR_TEST_CORE_SOLVER_SOURCES} ${QTUTOR_TEST_CORE_INPUT_SOURCES} ${QTUTOR_TEST_CORE_GENERATOR_SOURCES} ${QTUTOR_TEST_CORE_CHECKING_SOURCES})
 target_include_directories(test_core PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -31,6 +32,7 @@ target_link_libraries(test_core PRIVATE qtutor_core Eigen3::Eigen GTest::gtest_m
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
 
 set(QTUTOR_TEST_RENDER_SOURCES
+  render/test_practice_text.cpp
   render/test_printers.cpp
   render/test_render_solved.cpp
   render/test_solution_render.cpp
@@ -51,7 +53,9 @@ set(QTUTOR_TEST_CLI_SOURCES
   cli/test_chapter_golden.cpp
   cli/test_check_command.cpp
   cli/test_grade_command.cpp
+  cli/test_hostile_inputs.cpp
   cli/test_output_files.cpp
+  cli/test_practice_command.cpp
   cli/test_sheet_command.cpp
   cli/test_solve_command.cpp
   support/run_process.cpp
@@ -65,12 +69,18 @@ target_link_libraries(test_cli PRIVATE qtutor_cli valijson GTest::gtest_main qtu
 add_dependencies(test_cli qtutor)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
 
+# `qtutor practice` in a real terminal: tmux, send-keys and capture-pane (skips
+# without tmux, fails so in CI).
+add_test(NAME practice_tmux COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/practice_tmux_test.sh" "$<TARGET_FILE:qtutor>")
+set_tests_properties(practice_tmux PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
 # The documents of a sheet: prompts, worksheets and answer keys in Markdown and
 # LaTeX (compiled with pdflatex when it is installed), the JSON answer key
 # against its schema.
 find_package(valijson REQUIRED)
 set(QTUTOR_TEST_DOCUMENTS_SOURCES
   render/test_answer_key_json.cpp
+  render/test_html_documents.cpp
   render/test_prompt_renderer.cpp
   render/test_sheet_documents.cpp
   support/latex_compile.cpp
@@ -81,3 +91,38 @@ target_include_directories(test_documents PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(test_documents PRIVATE "QTUTOR_SCHEMA_DIR=\"${PROJECT_SOURCE_DIR}/schemas\"")
 target_link_libraries(test_documents PRIVATE qtutor_render valijson GTest::gtest_main qtutor_warnings)
 gtest_discover_tests(test_documents DISCOVERY_TIMEOUT 60)
+
+# The HTML answer key as a reader sees it: the real binary writes it, headless
+# Chromium (Debian's chromium) loads it from disk and runs its KaTeX; the test
+# reads the rendered DOM and keeps a screenshot in artifacts/ of the build tree.
+add_executable(test_html_browser cli/test_html_browser.cpp support/latex_compile.cpp support/run_process.cpp)
+target_include_directories(test_html_browser PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(test_html_browser PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\""
+                                                     "QTUTOR_ARTIFACT_DIR=\"${CMAKE_BINARY_DIR}/artifacts\"")
+target_link_libraries(test_html_browser PRIVATE GTest::gtest_main qtutor_warnings)
+add_dependencies(test_html_browser qtutor)
+gtest_discover_tests(test_html_browser DISCOVERY_TIMEOUT 60)
+
+# moodle.xml as Moodle's import reads it, parsed with pugixml (a test-only
+# dependency): the writer's questions against fresh solves and the checker, and
+# `qtutor sheet --formats moodle` on the real binary (xmllint when installed).
+find_package(pugixml REQUIRED)
+add_executable(test_moodle render/test_moodle_xml.cpp cli/test_sheet_moodle.cpp support/run_process.cpp)
+target_include_directories(test_moodle PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(test_moodle PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\"")
+target_link_libraries(test_moodle PRIVATE qtutor_render pugixml::pugixml GTest::gtest_main qtutor_warnings)
+add_dependencies(test_moodle qtutor)
+gtest_discover_tests(test_moodle DISCOVERY_TIMEOUT 60)
+
+# The rotation pictures (issue 6.3): the SVG parsed with pugixml, the vector
+# after the turn against Eigen, SVG and TikZ against each other, the LaTeX key
+# compiled with pdflatex, and `qtutor sheet` with and without --no-pictures on
+# the real binary.
+find_package(pugixml REQUIRED)
+add_executable(test_pictures render/test_rotation_picture.cpp cli/test_sheet_pictures.cpp support/latex_compile.cpp
+                             support/run_process.cpp)
+target_include_directories(test_pictures PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(test_pictures PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\"")
+target_link_libraries(test_pictures PRIVATE qtutor_render pugixml::pugixml Eigen3::Eigen GTest::gtest_main qtutor_warnings)
+add_dependencies(test_pictures qtutor)
+gtest_discover_tests(test_pictures DISCOVERY_TIMEOUT 60)

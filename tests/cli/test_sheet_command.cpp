@@ -75,8 +75,12 @@ TEST(SheetCommand, WritesTheFilesOfOneSheet) {
     const auto files = tree(out);
     std::set<std::string> names;
     for (const auto& [name, text] : files) names.insert(name);
+    // The Markdown key's pictures of the rotation sections' exercises (two each) come along.
     EXPECT_EQ(names, (std::set<std::string>{"answer-key.json", "answer-key.md", "answer-key.tex", "worksheet.md",
-                                            "worksheet.tex"}));
+                                            "worksheet.tex", "pictures/exponential-1.svg", "pictures/exponential-2.svg",
+                                            "pictures/matrix-1.svg", "pictures/matrix-2.svg", "pictures/rotate-1.svg",
+                                            "pictures/rotate-2.svg", "pictures/rotation-1.svg",
+                                            "pictures/rotation-2.svg"}));
 }
 
 TEST(SheetCommand, SameSeedGivesByteIdenticalFiles) {
@@ -86,7 +90,7 @@ TEST(SheetCommand, SameSeedGivesByteIdenticalFiles) {
     ASSERT_EQ(sheet({"--out", a.string(), "--seed", "42", "--students", roster.string()}).status, 0);
     ASSERT_EQ(sheet({"--out", b.string(), "--seed", "42", "--students", roster.string()}).status, 0);
     const auto ta = tree(a);
-    ASSERT_EQ(ta.size(), 9U); // 2 students × 4 documents + the JSON key
+    ASSERT_EQ(ta.size(), 25U); // 2 students × (4 documents + 8 pictures) + the JSON key
     EXPECT_EQ(ta, tree(b));
 }
 

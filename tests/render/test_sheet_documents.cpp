@@ -269,7 +269,9 @@ TEST(SheetDocuments, CombinedWorksheetsGiveEachStudentTheirOwnPages) {
 
 TEST(TemplateSet, BuiltInTemplatesParseAndAreListed) {
     const TemplateSet templates = TemplateSet::built_in();
-    const std::vector<std::string> expected{"md/answer-key.mustache", "md/worksheet.mustache",      "tex/answer-key.mustache",
+    const std::vector<std::string> expected{"html/answer-key.mustache", "html/script.mustache",     "html/style.mustache",
+                                            "html/worksheet.mustache",  "md/answer-key.mustache",   "md/worksheet.mustache",
+                                            "tex/answer-key.mustache",
                                             "tex/header.mustache",    "tex/preamble.mustache",     "tex/worksheet-body.mustache",
                                             "tex/worksheet.mustache", "tex/worksheets.mustache"};
     EXPECT_EQ(templates.names(), expected);
@@ -342,7 +344,7 @@ TEST(TemplateSet, MisplacedMissingAndUnknownTemplatesAreErrors) {
         (void)TemplateSet::from_directory(flat);
         FAIL() << "a template outside md/ and tex/ was accepted";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("templates go in md/ or tex/"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("templates go in md/, tex/ or html/"), std::string::npos) << e.what();
     }
     try {
         (void)TemplateSet::from_directory(template_folder("gone", {}) / "no-such-folder");

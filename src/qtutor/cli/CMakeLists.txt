@@ -5,8 +5,10 @@ set(QTUTOR_CLI_SOURCES
   csv_rows.cpp
   error_report.cpp
   grade_command.cpp
+  line_reader.cpp
   output_files.cpp
   pdf_compiler.cpp
+  practice_command.cpp
   progress.cpp
   roster.cpp
   sheet_command.cpp
@@ -14,7 +16,7 @@ set(QTUTOR_CLI_SOURCES
 )
 
 add_library(qtutor_cli STATIC ${QTUTOR_CLI_SOURCES})
-target_link_libraries(qtutor_cli PUBLIC qtutor_render CLI11::CLI11 PRIVATE Fccp::Fccp qtutor_warnings)
+target_link_libraries(qtutor_cli PUBLIC qtutor_render CLI11::CLI11 PRIVATE Fccp::Fccp PkgConfig::Libedit qtutor_warnings)
 
 add_executable(qtutor main.cpp)
 target_link_libraries(qtutor PRIVATE qtutor_cli qtutor_warnings)

@@ -1,5 +1,6 @@
 #include "qtutor/cli/sheet_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -21,7 +23,9 @@
 #include "qtutor/render/answer_key_json.hpp"
 #include "qtutor/render/content_catalog.hpp"
 #include "qtutor/render/file_name.hpp"
+#include "qtutor/render/moodle_xml.hpp"
 #include "qtutor/render/sheet_documents.hpp"
+#include "qtutor/render/sheet_pictures.hpp"
 #include "qtutor/render/template_set.hpp"
 
 namespace qtutor::cli {
@@ -35,6 +39,8 @@ struct Formats {
     bool latex = false;
     bool pdf = false;
     bool json = false;
+    bool html = false;
+    bool moodle = false;
 };
 
 Formats parse_formats(const std::vector<std::string>& names) {
@@ -44,7 +50,9 @@ Formats parse_formats(const std::vector<std::string>& names) {
         else if (name == "tex") f.latex = true;
         else if (name == "pdf") f.pdf = true;
         else if (name == "json") f.json = true;
-        else throw Error(fmt::format("unknown format '{}' (use md, tex, pdf, json)", name));
+        else if (name == "html") f.html = true;
+        else if (name == "moodle") f.moodle = true;
+        else throw Error(fmt::format("unknown format '{}' (use md, tex, pdf, json, html, moodle)", name));
     }
     return f;
 }
@@ -79,6 +87,7 @@ std::vector<fs::path> variant_files(const VariantPlan& plan, const Formats& form
     if (formats.markdown) files.insert(files.end(), {plan.folder / "worksheet.md", plan.folder / "answer-key.md"});
     if (formats.latex) files.insert(files.end(), {plan.folder / "worksheet.tex", plan.folder / "answer-key.tex"});
     if (formats.pdf) files.insert(files.end(), {plan.folder / "worksheet.pdf", plan.folder / "answer-key.pdf"});
+    if (formats.html) files.insert(files.end(), {plan.folder / "worksheet.html", plan.folder / "answer-key.html"});
     return files;
 }
 
@@ -102,13 +111,15 @@ void setup_sheet(CLI::App& app, int* status) {
     sheet->add_option("--date", options->date, "Date, printed in the header");
     sheet->add_option("--points", options->points, "Points per exercise")->check(CLI::Range(1, 100))->capture_default_str();
     sheet->add_option("--students", options->students, "Roster CSV with columns id,name: one variant per student");
-    sheet->add_option("--formats", options->formats, "Output formats: md, tex, pdf, json")
+    sheet->add_option("--formats", options->formats, "Output formats: md, tex, pdf, json, html, moodle")
         ->delimiter(',')
         ->capture_default_str();
     sheet->add_option("--out", options->out, "Output folder")->capture_default_str();
     sheet->add_option("--templates", options->templates, "Folder with templates overriding the built-in ones");
     sheet->add_flag("--force", options->force, "Overwrite files that exist already");
     sheet->add_flag("--rationalize", options->rationalize, "Write 1/√7 as √7/7 in the answer keys");
+    sheet->add_flag("--no-pictures", options->no_pictures,
+                    "Leave the pictures of the rotations out of the answer keys");
     sheet->add_flag("-q,--quiet", options->quiet, "No progress line");
     sheet->callback([options, status] { *status = run_sheet(*options); });
 }
@@ -133,15 +144,22 @@ int run_sheet(const SheetOptions& options) {
 
     OutputFiles out(options.out, options.force);
     std::vector<fs::path> planned;
+    // The SVG files a Markdown answer key links to, the same names for every variant.
+    const std::vector<std::string> pictures = formats.markdown && !options.no_pictures
+                                                  ? planned_picture_files(sections, options.count, spec)
+                                                  : std::vector<std::string>{};
     for (const auto& plan : plans) {
         const auto files = variant_files(plan, formats);
         planned.insert(planned.end(), files.begin(), files.end());
+        for (const auto& picture : pictures) planned.push_back(plan.folder / picture);
     }
     if (formats.json) planned.push_back("answer-key.json");
+    if (formats.moodle) planned.push_back("moodle.xml");
     if (formats.pdf && with_roster) planned.push_back("worksheets.pdf");
     out.refuse_existing(planned); // before any work: nothing is lost
 
     SheetHeader header{options.title, options.school, options.course, options.date, options.points};
+    header.pictures = !options.no_pictures;
     PrintOptions print_options;
     print_options.rationalize = options.rationalize;
 
@@ -151,6 +169,12 @@ int run_sheet(const SheetOptions& options) {
         json_file.emplace(out.staged_path("answer-key.json"), std::ios::binary);
         key.emplace(*json_file,
                     SheetInfo{header, options.seed, options.difficulty, sections, options.count}, print_options);
+    }
+    std::optional<std::ofstream> moodle_file;
+    std::optional<MoodleXmlWriter> moodle;
+    if (formats.moodle) {
+        moodle_file.emplace(out.staged_path("moodle.xml"), std::ios::binary);
+        moodle.emplace(*moodle_file, header, print_options);
     }
 
     Progress progress(plans.size(), options.quiet);
@@ -166,6 +190,14 @@ int run_sheet(const SheetOptions& options) {
                       render_worksheet(header, variant, DocumentFormat::Markdown, templates, print_options));
             out.write(plan.folder / "answer-key.md",
                       render_answer_key(header, variant, DocumentFormat::Markdown, templates, print_options));
+            if (header.pictures) {
+                for (const auto& [file, svg] : picture_files(variant)) {
+                    if (std::find(pictures.begin(), pictures.end(), file) == pictures.end()) {
+                        throw std::logic_error("picture " + file + " was not planned");
+                    }
+                    out.write(plan.folder / file, svg);
+                }
+            }
         }
         if (formats.latex || formats.pdf) {
             const std::string worksheet = render_worksheet(header, variant, DocumentFormat::Latex, templates, print_options);
@@ -182,7 +214,14 @@ int run_sheet(const SheetOptions& options) {
                 out.adopt(plan.folder / "answer-key.pdf");
             }
         }
+        if (formats.html) {
+            out.write(plan.folder / "worksheet.html",
+                      render_worksheet(header, variant, DocumentFormat::Html, templates, print_options));
+            out.write(plan.folder / "answer-key.html",
+                      render_answer_key(header, variant, DocumentFormat::Html, templates, print_options));
+        }
         if (key) key->add(variant);
+        if (moodle) moodle->add(variant);
         if (formats.pdf && with_roster) for_combined_pdf.push_back(std::move(variant));
         progress.advance(plan.student ? plan.student->id : "sheet");
     }
@@ -196,6 +235,12 @@ int run_sheet(const SheetOptions& options) {
         json_file->close();
         if (!*json_file) throw Error("cannot write answer-key.json");
         out.adopt("answer-key.json");
+    }
+    if (moodle) {
+        moodle->finish();
+        moodle_file->close();
+        if (!*moodle_file) throw Error("cannot write moodle.xml");
+        out.adopt("moodle.xml");
     }
     out.commit();
     progress.done(fmt::format("wrote {} file(s) to {}", planned.size(), options.out));

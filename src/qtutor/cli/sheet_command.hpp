@@ -25,6 +25,7 @@ struct SheetOptions {
     std::string templates; // folder of templates overriding the built-in ones
     bool force = false;
     bool rationalize = false;
+    bool no_pictures = false; // no rotation pictures in the answer keys
     bool quiet = false;
 };
 

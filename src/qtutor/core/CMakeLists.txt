@@ -52,6 +52,7 @@ set(QTUTOR_CORE_CHECKING_SOURCES
   answer_checker.cpp
   answer_reader.cpp
   mistakes.cpp
+  practice_session.cpp
 )
 
 add_library(qtutor_core STATIC ${QTUTOR_CORE_NUMBER_SOURCES} ${QTUTOR_CORE_SOLVER_SOURCES} ${QTUTOR_CORE_INPUT_SOURCES} ${QTUTOR_CORE_GENERATOR_SOURCES} ${QTUTOR_CORE_CHECKING_SOURCES})

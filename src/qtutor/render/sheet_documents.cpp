@@ -11,10 +11,14 @@
 #include "qtutor/core/kind.hpp"
 #include "qtutor/render/answer_display.hpp"
 #include "qtutor/render/content_catalog.hpp"
+#include "qtutor/render/html_renderer.hpp"
+#include "qtutor/render/html_text.hpp"
+#include "qtutor/render/katex_assets.hpp"
 #include "qtutor/render/latex_renderer.hpp"
 #include "qtutor/render/latex_text.hpp"
 #include "qtutor/render/markdown_renderer.hpp"
 #include "qtutor/render/prompt_renderer.hpp"
+#include "qtutor/render/sheet_pictures.hpp"
 
 namespace qtutor {
 
@@ -96,14 +100,20 @@ std::string markdown_user_text(const std::string& text) {
     return out;
 }
 
+// User text for HTML: clean_text (a control character would make the page
+// invalid), then html_text, so that it is shown as written and never read as markup.
+std::string html_user_text(const std::string& text) { return html_text(clean_text(text, "\uFFFD")); }
+
 // {{x}} in a template: user text made safe for the format.
 TemplateSet::Escape escape_for(DocumentFormat format) {
     if (format == DocumentFormat::Latex) return latex_user_text;
+    if (format == DocumentFormat::Html) return html_user_text;
     return markdown_user_text;
 }
 
 std::string template_name(DocumentFormat format, std::string_view document) {
-    return std::string(format == DocumentFormat::Latex ? "tex/" : "md/") + std::string(document) + ".mustache";
+    const char* folder = format == DocumentFormat::Latex ? "tex/" : format == DocumentFormat::Html ? "html/" : "md/";
+    return std::string(folder) + std::string(document) + ".mustache";
 }
 
 // A string member, or null (false in a template) when empty.
@@ -118,7 +128,8 @@ int step_count(const std::vector<Step>& steps) {
 }
 
 // The section rule in the format: LaTeX as written in content/sections.json;
-// Markdown keeps its $…$ math and escapes the words between.
+// Markdown keeps its $…$ math and escapes the words between; HTML escapes the
+// words and makes each $…$ an html_math_tex element.
 std::string rule_text(const SectionSpec& section, DocumentFormat format) {
     if (format == DocumentFormat::Latex) return section.rule.latex;
     std::string out;
@@ -128,7 +139,11 @@ std::string rule_text(const SectionSpec& section, DocumentFormat format) {
     while (pos <= latex.size()) {
         const std::size_t dollar = latex.find('$', pos);
         const std::string piece = latex.substr(pos, dollar == std::string::npos ? std::string::npos : dollar - pos);
-        out += in_math ? "$" + piece + "$" : markdown_inline_text(piece);
+        if (format == DocumentFormat::Html) {
+            out += in_math ? html_math_tex(piece) : html_text(piece);
+        } else {
+            out += in_math ? "$" + piece + "$" : markdown_inline_text(piece);
+        }
         if (dollar == std::string::npos) break;
         in_math = !in_math;
         pos = dollar + 1;
@@ -137,6 +152,7 @@ std::string rule_text(const SectionSpec& section, DocumentFormat format) {
 }
 
 std::string math(const Expr& e, DocumentFormat format, const PrintOptions& options) {
+    if (format == DocumentFormat::Html) return html_math(e, options);
     PrintOptions latex = options;
     if (format == DocumentFormat::Markdown) latex.latex_breaks = false;
     return "$" + print(e, Syntax::Latex, latex) + "$";
@@ -144,7 +160,9 @@ std::string math(const Expr& e, DocumentFormat format, const PrintOptions& optio
 
 json item_data(const SolvedExercise& item, int number, int points, Document document, DocumentFormat format,
                const PrintOptions& options) {
-    const PromptSyntax syntax = format == DocumentFormat::Latex ? PromptSyntax::Latex : PromptSyntax::Markdown;
+    const PromptSyntax syntax = format == DocumentFormat::Latex ? PromptSyntax::Latex
+                                : format == DocumentFormat::Html  ? PromptSyntax::Html
+                                                                  : PromptSyntax::Markdown;
     json out;
     out["number"] = number;
     out["id"] = item.exercise.id;
@@ -157,7 +175,8 @@ json item_data(const SolvedExercise& item, int number, int points, Document docu
     if (document == Document::AnswerKey) {
         out["answer"] = math(answer_expression(item.solution.answer), format, options);
         out["solution"] = format == DocumentFormat::Latex ? render_latex_fragment(item.solution, options)
-                                                          : render_markdown_fragment(item.solution, options);
+                          : format == DocumentFormat::Html  ? render_html_fragment(item.solution, options)
+                                                            : render_markdown_fragment(item.solution, options);
     }
     return out;
 }
@@ -218,6 +237,13 @@ json variant_data(const SheetHeader& header, const SheetVariant& variant, Docume
     out["total_points_word"] = points_word(total);
     out["answer_key"] = document == Document::AnswerKey;
     out["sections"] = sections_data(variant, header.points_per_exercise, document, format, options);
+    out["has_pictures"] = false;
+    if (document == Document::AnswerKey && header.pictures) add_item_pictures(out, variant, format);
+    if (format == DocumentFormat::Html) {
+        // Inline, so that one page alone renders its math offline.
+        out["katex_style"] = katex_style();
+        out["katex_script"] = std::string(katex_script());
+    }
     return out;
 }
 

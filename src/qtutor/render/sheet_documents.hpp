@@ -20,6 +20,7 @@ struct SheetHeader {
     std::string course;
     std::string date;
     int points_per_exercise = 1;
+    bool pictures = true; // answer keys draw the rotation exercises (sheet_pictures.hpp)
 };
 
 // One student of a roster.
@@ -41,10 +42,11 @@ struct SheetVariant {
     std::vector<SolvedExercise> items;
 };
 
-// The two document formats a sheet is written in.
-enum class DocumentFormat { Markdown, Latex };
+// The document formats a sheet is written in. Html pages carry KaTeX inline
+// (style, fonts and script) and render their math offline.
+enum class DocumentFormat { Markdown, Latex, Html };
 
-// The worksheet of a variant (md/worksheet.mustache or tex/worksheet.mustache):
+// The worksheet of a variant (md/, tex/ or html/worksheet.mustache):
 // header, name, student id and score lines, then the exercises grouped by
 // section with the section's rule, numbered 1..n, each with its points and
 // prompt. Same inputs give the same bytes. Throws qtutor::Error for a template
@@ -52,9 +54,9 @@ enum class DocumentFormat { Markdown, Latex };
 std::string render_worksheet(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
                              const TemplateSet& templates, const PrintOptions& options = {});
 
-// The answer key of a variant (md/answer-key.mustache or tex/answer-key.mustache):
-// as the worksheet, with every exercise's full worked solution (the steps of
-// `qtutor solve`, the answer and the notes). Throws like render_worksheet.
+// The answer key of a variant (md/, tex/ or html/answer-key.mustache): as the
+// worksheet, with every exercise's full worked solution (the steps of `qtutor
+// solve`, the answer and the notes; foldable in HTML). Throws like render_worksheet.
 std::string render_answer_key(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
                               const TemplateSet& templates, const PrintOptions& options = {});
 
