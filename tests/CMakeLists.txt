@@ -59,6 +59,7 @@ set(QTUTOR_TEST_CLI_SOURCES
   cli/test_sheet_command.cpp
   cli/test_solve_command.cpp
   support/run_process.cpp
+  support/scratch_folder.cpp
 )
 add_executable(test_cli ${QTUTOR_TEST_CLI_SOURCES})
 target_include_directories(test_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -85,6 +86,7 @@ set(QTUTOR_TEST_DOCUMENTS_SOURCES
   render/test_sheet_documents.cpp
   support/latex_compile.cpp
   support/run_process.cpp
+  support/scratch_folder.cpp
 )
 add_executable(test_documents ${QTUTOR_TEST_DOCUMENTS_SOURCES})
 target_include_directories(test_documents PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -95,7 +97,8 @@ gtest_discover_tests(test_documents DISCOVERY_TIMEOUT 60)
 # The HTML answer key as a reader sees it: the real binary writes it, headless
 # Chromium (Debian's chromium) loads it from disk and runs its KaTeX; the test
 # reads the rendered DOM and keeps a screenshot in artifacts/ of the build tree.
-add_executable(test_html_browser cli/test_html_browser.cpp support/latex_compile.cpp support/run_process.cpp)
+add_executable(test_html_browser cli/test_html_browser.cpp support/latex_compile.cpp support/run_process.cpp
+                                 support/scratch_folder.cpp)
 target_include_directories(test_html_browser PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(test_html_browser PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\""
                                                      "QTUTOR_ARTIFACT_DIR=\"${CMAKE_BINARY_DIR}/artifacts\"")
@@ -107,7 +110,8 @@ gtest_discover_tests(test_html_browser DISCOVERY_TIMEOUT 60)
 # dependency): the writer's questions against fresh solves and the checker, and
 # `qtutor sheet --formats moodle` on the real binary (xmllint when installed).
 find_package(pugixml REQUIRED)
-add_executable(test_moodle render/test_moodle_xml.cpp cli/test_sheet_moodle.cpp support/run_process.cpp)
+add_executable(test_moodle render/test_moodle_xml.cpp cli/test_sheet_moodle.cpp support/run_process.cpp
+                           support/scratch_folder.cpp)
 target_include_directories(test_moodle PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(test_moodle PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\"")
 target_link_libraries(test_moodle PRIVATE qtutor_render pugixml::pugixml GTest::gtest_main qtutor_warnings)
@@ -120,7 +124,7 @@ gtest_discover_tests(test_moodle DISCOVERY_TIMEOUT 60)
 # the real binary.
 find_package(pugixml REQUIRED)
 add_executable(test_pictures render/test_rotation_picture.cpp cli/test_sheet_pictures.cpp support/latex_compile.cpp
-                             support/run_process.cpp)
+                             support/run_process.cpp support/scratch_folder.cpp)
 target_include_directories(test_pictures PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(test_pictures PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\"")
 target_link_libraries(test_pictures PRIVATE qtutor_render pugixml::pugixml Eigen3::Eigen GTest::gtest_main qtutor_warnings)

@@ -6,17 +6,15 @@
 
 #include "qtutor/cli/output_files.hpp"
 #include "qtutor/core/errors.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 using qtutor::cli::OutputFiles;
 
 namespace {
 
-fs::path fresh_folder(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("qtutor-output-test-" + name);
-    fs::remove_all(dir);
-    return dir;
-}
+// A folder that does not exist yet, in a scratch folder of this test process.
+fs::path fresh_folder(const std::string& name) { return qtutor::testing::scratch_folder("output-" + name) / "out"; }
 
 std::string read(const fs::path& p) {
     std::ifstream in(p);

@@ -18,6 +18,7 @@
 #include "qtutor/core/kind.hpp"
 #include "support/required_tool.hpp"
 #include "support/run_process.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -28,11 +29,8 @@ namespace {
 
 const std::string hostile_name = R"(O'Brien & Co. \input{x} $50 #1 50% ~_^{})";
 
-fs::path fresh_folder(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("qtutor-sheet-test-" + name);
-    fs::remove_all(dir);
-    return dir;
-}
+// A folder that does not exist yet, in a scratch folder of this test process.
+fs::path fresh_folder(const std::string& name) { return qtutor::testing::scratch_folder("sheet-" + name) / "out"; }
 
 std::string read_file(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -57,7 +55,7 @@ std::map<std::string, std::string> tree(const fs::path& dir) {
 }
 
 fs::path write_roster(const std::string& name, const std::string& text) {
-    const fs::path p = fs::temp_directory_path() / ("qtutor-roster-" + name + ".csv");
+    const fs::path p = qtutor::testing::scratch_folder("roster-" + name) / "roster.csv";
     std::ofstream(p, std::ios::binary) << text;
     return p;
 }

@@ -14,6 +14,7 @@
 
 #include "support/required_tool.hpp"
 #include "support/run_process.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -22,11 +23,8 @@ using qtutor::testing::run_process;
 
 namespace {
 
-fs::path fresh_folder(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("qtutor-moodle-test-" + name);
-    fs::remove_all(dir);
-    return dir;
-}
+// A folder that does not exist yet, in a scratch folder of this test process.
+fs::path fresh_folder(const std::string& name) { return qtutor::testing::scratch_folder("moodle-" + name) / "out"; }
 
 std::string read_file(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -42,7 +40,7 @@ ProcessResult sheet(std::vector<std::string> args) {
 }
 
 fs::path write_roster(const std::string& name, const std::string& text) {
-    const fs::path p = fs::temp_directory_path() / ("qtutor-moodle-roster-" + name + ".csv");
+    const fs::path p = qtutor::testing::scratch_folder("moodle-roster-" + name) / "roster.csv";
     std::ofstream(p, std::ios::binary) << text;
     return p;
 }

@@ -15,17 +15,14 @@
 #include "qtutor/core/problem_reader.hpp"
 #include "qtutor/core/solve.hpp"
 #include "support/run_process.hpp"
+#include "support/scratch_folder.hpp"
 
 // Answer keys for the tests of `qtutor check` and `qtutor grade`: made by the
 // real `qtutor sheet`, or written by hand, in fresh temporary folders.
 namespace qtutor::testing {
 
-inline std::filesystem::path fresh_folder(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("qtutor-key-test-" + name);
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
+// An empty folder of this test process (support/scratch_folder).
+inline std::filesystem::path fresh_folder(const std::string& name) { return scratch_folder("key-" + name); }
 
 inline std::string read_text(const std::filesystem::path& p) {
     std::ifstream in(p, std::ios::binary);

@@ -1,7 +1,5 @@
 #include "support/latex_compile.hpp"
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -23,31 +21,7 @@ std::string read_all(const fs::path& path) {
     return text.str();
 }
 
-// Removes the scratch folders when the program ends.
-class ScratchFolders {
-public:
-    ~ScratchFolders() {
-        if (std::getenv("QTUTOR_KEEP_TEST_FILES") != nullptr) return;
-        std::error_code ignored;
-        for (const auto& folder : m_folders) fs::remove_all(folder, ignored);
-    }
-    void add(const fs::path& folder) { m_folders.push_back(folder); }
-
-private:
-    std::vector<fs::path> m_folders;
-};
-
 } // namespace
-
-fs::path scratch_folder(const std::string& stem) {
-    static ScratchFolders folders;
-    // Per process, so that two builds running their tests at once do not share folders.
-    const fs::path folder = fs::temp_directory_path() / ("qtutor-test-" + std::to_string(::getpid()) + "-" + stem);
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    folders.add(folder);
-    return folder;
-}
 
 std::optional<fs::path> find_on_path(const std::string& name) {
     const char* path = std::getenv("PATH");

@@ -5,12 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace qtutor::testing {
+#include "support/scratch_folder.hpp"
 
-// A fresh, empty folder under the system's temporary directory, named after the
-// process and `stem`; removed when the test program ends (kept when the
-// environment has QTUTOR_KEEP_TEST_FILES, to look at a failure).
-std::filesystem::path scratch_folder(const std::string& stem);
+namespace qtutor::testing {
 
 // The program `name` found on PATH, or nothing.
 std::optional<std::filesystem::path> find_on_path(const std::string& name);
