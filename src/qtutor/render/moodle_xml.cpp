@@ -29,21 +29,6 @@ constexpr const char* penalty = "0.3333333";
 // Moodle keeps question names to 255 characters; ours stay below.
 constexpr std::size_t max_name_bytes = 240;
 
-// Text for XML element content (also valid inside attribute values in quotes).
-std::string xml_text(std::string_view text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c; break;
-        }
-    }
-    return out;
-}
-
 // User text (titles, names, ids) for HTML inside the XML.
 std::string user_html(std::string_view text) { return html_text(xml_valid_text(text)); }
 
@@ -348,7 +333,7 @@ void MoodleXmlWriter::add(const SheetVariant& variant) {
             const std::string info = "<p>" + user_html(m_header.title) + "</p>\n<p>Section " + html_text(spec.chapter) +
                                      ", " + html_text(spec.title) + ": " + MoodleHtml::rule(spec.rule.latex) + "</p>";
             text += "  <question type=\"category\">\n    <category>\n      <text>" +
-                    xml_text(moodle_category_path(m_header.title, spec)) + "</text>\n    </category>\n" +
+                    html_text(moodle_category_path(m_header.title, spec)) + "</text>\n    </category>\n" +
                     html_field("info", info, "    ") + "  </question>\n";
             m_category = slug;
         }
@@ -374,7 +359,7 @@ void MoodleXmlWriter::add(const SheetVariant& variant) {
         if (!numerical) question_text += cloze_answer(solution.answer, policy, html);
 
         text += fmt::format("  <question type=\"{}\">\n", numerical ? "numerical" : "cloze");
-        text += "    <name>\n      <text>" + xml_text(name) + "</text>\n    </name>\n";
+        text += "    <name>\n      <text>" + html_text(name) + "</text>\n    </name>\n";
         text += html_field("questiontext", question_text, "    ");
         text += html_field("generalfeedback", html.solution(solution), "    ");
         if (numerical) text += fmt::format("    <defaultgrade>{}</defaultgrade>\n", m_header.points_per_exercise);

@@ -4,6 +4,7 @@
 
 #include "qtutor/core/exercise_generator.hpp"
 #include "qtutor/render/file_name.hpp"
+#include "qtutor/render/html_text.hpp"
 #include "qtutor/render/markdown_renderer.hpp"
 #include "qtutor/render/rotation_picture.hpp"
 #include "qtutor/render/svg_picture.hpp"
@@ -12,20 +13,6 @@
 namespace qtutor {
 
 namespace {
-
-std::string html_text(const std::string& text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c; break;
-        }
-    }
-    return out;
-}
 
 std::string picture_path(const std::string& id) { return "pictures/" + safe_file_name(id) + ".svg"; }
 

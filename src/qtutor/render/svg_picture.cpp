@@ -2,24 +2,11 @@
 
 #include <fmt/format.h>
 
+#include "qtutor/render/html_text.hpp"
+
 namespace qtutor {
 
 namespace {
-
-// Text for XML content and attribute values.
-std::string xml_text(const std::string& text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c; break;
-        }
-    }
-    return out;
-}
 
 std::string colour(PictureRole role) {
     const Rgb c = role_colour(role);
@@ -80,7 +67,7 @@ void write(std::string& out, const PictureLabel& label) {
                        "text-anchor=\"{}\" fill=\"{}\">{}</text>\n",
                        role_name(label.role), picture_number(baseline.x), picture_number(-baseline.y),
                        picture_number(picture_font_size), label.italic ? " font-style=\"italic\"" : "",
-                       text_anchor(label.anchor), colour(label.role), xml_text(label.text));
+                       text_anchor(label.anchor), colour(label.role), html_text(label.text));
 }
 
 } // namespace
@@ -94,7 +81,7 @@ std::string svg_picture(const RotationPicture& picture, SvgPlacement placement) 
                        "viewBox=\"{} {} {} {}\">\n",
                        picture_number(width), picture_number(height), picture_number(picture.min.x),
                        picture_number(-picture.max.y), picture_number(width), picture_number(height));
-    out += "<title>" + xml_text(picture.caption.text) + "</title>\n";
+    out += "<title>" + html_text(picture.caption.text) + "</title>\n";
     for (const auto& shape : picture.shapes) {
         std::visit([&out](const auto& s) { write(out, s); }, shape);
     }
