@@ -11,6 +11,7 @@ set(QTUTOR_TEST_CORE_SOURCES
 )
 set(QTUTOR_TEST_CORE_SOLVER_SOURCES
   core/test_chapter_examples.cpp
+  core/test_solve_answer.cpp
 )
 set(QTUTOR_TEST_CORE_INPUT_SOURCES
   core/test_input_parser.cpp

@@ -4,6 +4,11 @@
 
 #include "qtutor/core/errors.hpp"
 #include "qtutor/core/kind.hpp"
+#include "qtutor/core/quaternion.hpp"
+#include "qtutor/core/rotation.hpp"
+#include "qtutor/core/trig.hpp"
+#include "qtutor/core/solvers/answer.hpp"
+#include "qtutor/core/solvers/literals.hpp"
 #include "qtutor/core/solvers/angle_between.hpp"
 #include "qtutor/core/solvers/conjugate.hpp"
 #include "qtutor/core/solvers/dot.hpp"
@@ -49,42 +54,131 @@ void require_axis_angle(const Problem& p) {
     if (!p.angle) throw MathError(kind_name(p) + " needs an angle");
 }
 
-Solution dispatch(const Problem& p) {
-    using namespace solvers;
+// Throws MathError unless the problem has the operands its kind needs.
+void require_operands(const Problem& p) {
     switch (p.kind) {
-        case Kind::Parts: require_quaternions(p, 1); return solve_parts(p.quaternions[0]);
+        case Kind::Parts:
+        case Kind::Norm:
+        case Kind::Length:
+        case Kind::Normalize:
+        case Kind::Conjugate:
+        case Kind::Inverse:
+        case Kind::Matrix: require_quaternions(p, 1); return;
+        case Kind::Dot:
+        case Kind::Add:
+        case Kind::Product:
+        case Kind::Angle: require_quaternions(p, 2); return;
         case Kind::FromParts:
             require_scalars(p, 1);
             require_vector(p);
-            return solve_from_parts(p.scalars[0], *p.vector);
-        case Kind::Norm: require_quaternions(p, 1); return solve_norm(p.quaternions[0]);
-        case Kind::Length: require_quaternions(p, 1); return solve_length(p.quaternions[0]);
-        case Kind::Normalize: require_quaternions(p, 1); return solve_normalize(p.quaternions[0]);
-        case Kind::Conjugate: require_quaternions(p, 1); return solve_conjugate(p.quaternions[0]);
-        case Kind::Inverse: require_quaternions(p, 1); return solve_inverse(p.quaternions[0]);
-        case Kind::Dot: require_quaternions(p, 2); return solve_dot(p.quaternions[0], p.quaternions[1]);
-        case Kind::Add: require_quaternions(p, 2); return solve_add(p.quaternions[0], p.quaternions[1]);
+            return;
         case Kind::Combine:
             require_scalars(p, 2);
             require_quaternions(p, 2);
-            return solve_combine(p.scalars[0], p.quaternions[0], p.scalars[1], p.quaternions[1]);
-        case Kind::Product: require_quaternions(p, 2); return solve_product(p.quaternions[0], p.quaternions[1]);
-        case Kind::Rotation: require_axis_angle(p); return solve_rotation(*p.axis, *p.angle);
-        case Kind::Angle: require_quaternions(p, 2); return solve_angle(p.quaternions[0], p.quaternions[1]);
-        case Kind::Exp: require_axis_angle(p); return solve_exp(*p.axis, *p.angle);
-        case Kind::Vector: require_vector(p); return solve_vector(*p.vector);
+            return;
+        case Kind::Rotation:
+        case Kind::Exp:
+        case Kind::Rodrigues: require_axis_angle(p); return;
+        case Kind::Vector: require_vector(p); return;
         case Kind::Rotate:
             require_vector(p);
             if (!p.quaternions.empty()) {
                 if (p.axis || p.angle) throw MathError("rotate takes either a quaternion or an axis and an angle, not both");
                 require_quaternions(p, 1);
-                return solve_rotate(p.quaternions[0], *p.vector);
+                return;
             }
             if (!p.axis && !p.angle) throw MathError("rotate needs a quaternion, or an axis and an angle");
             require_axis_angle(p);
-            return solve_rotate(*p.axis, *p.angle, *p.vector);
-        case Kind::Matrix: require_quaternions(p, 1); return solve_matrix(p.quaternions[0]);
-        case Kind::Rodrigues: require_axis_angle(p); return solve_rodrigues(*p.axis, *p.angle);
+            return;
+    }
+    throw MathError("unknown kind of problem");
+}
+
+// A problem whose operands require_operands accepted.
+Solution dispatch(const Problem& p) {
+    using namespace solvers;
+    const auto& q = p.quaternions;
+    switch (p.kind) {
+        case Kind::Parts: return solve_parts(q[0]);
+        case Kind::FromParts: return solve_from_parts(p.scalars[0], *p.vector);
+        case Kind::Norm: return solve_norm(q[0]);
+        case Kind::Length: return solve_length(q[0]);
+        case Kind::Normalize: return solve_normalize(q[0]);
+        case Kind::Conjugate: return solve_conjugate(q[0]);
+        case Kind::Inverse: return solve_inverse(q[0]);
+        case Kind::Dot: return solve_dot(q[0], q[1]);
+        case Kind::Add: return solve_add(q[0], q[1]);
+        case Kind::Combine: return solve_combine(p.scalars[0], q[0], p.scalars[1], q[1]);
+        case Kind::Product: return solve_product(q[0], q[1]);
+        case Kind::Rotation: return solve_rotation(*p.axis, *p.angle);
+        case Kind::Angle: return solve_angle(q[0], q[1]);
+        case Kind::Exp: return solve_exp(*p.axis, *p.angle);
+        case Kind::Vector: return solve_vector(*p.vector);
+        case Kind::Rotate:
+            return q.empty() ? solve_rotate(*p.axis, *p.angle, *p.vector) : solve_rotate(q[0], *p.vector);
+        case Kind::Matrix: return solve_matrix(q[0]);
+        case Kind::Rodrigues: return solve_rodrigues(*p.axis, *p.angle);
+    }
+    throw MathError("unknown kind of problem");
+}
+
+// q itself when it is a unit quaternion, else q/L(q), as the rotation solvers do;
+// zero_error is the MathError for the zero quaternion.
+Quaternion unit_of(const Quaternion& q, const std::string& zero_error) {
+    if (q.is_zero()) throw MathError(zero_error);
+    return norm_squared(q) == Number(1) ? q : normalized(q);
+}
+
+Answer answer_of(AnswerShape shape, std::vector<Number> values, solvers::Forms forms = {}) {
+    forms.resize(values.size(), NumberForm::Textbook);
+    return Answer{shape, std::move(values), std::move(forms), {}};
+}
+
+// The same values and forms as dispatch(p).answer, from the plain computations
+// (quaternion.hpp, rotation.hpp); test_solve_answer holds the two together.
+Answer dispatch_answer(const Problem& p) {
+    using solvers::values_of;
+    const auto& q = p.quaternions;
+    switch (p.kind) {
+        case Kind::Parts: return answer_of(AnswerShape::Parts, values_of(q[0]));
+        case Kind::FromParts: return answer_of(AnswerShape::Quaternion, values_of(Quaternion::from_parts(p.scalars[0], *p.vector)));
+        case Kind::Norm: return answer_of(AnswerShape::Scalar, {norm_squared(q[0])});
+        case Kind::Length: return answer_of(AnswerShape::Scalar, {length(q[0])});
+        case Kind::Normalize: {
+            if (q[0].is_zero()) throw MathError("the zero quaternion cannot be normalized: N(q) = 0");
+            const Quaternion unit = normalized(q[0]);
+            return answer_of(AnswerShape::Quaternion, values_of(unit), solvers::normalized_forms(unit, length(q[0])));
+        }
+        case Kind::Conjugate: return answer_of(AnswerShape::Quaternion, values_of(conjugate(q[0])));
+        case Kind::Inverse:
+            if (q[0].is_zero()) throw MathError("the zero quaternion has no inverse: N(q) = 0");
+            return answer_of(AnswerShape::Quaternion, values_of(inverse(q[0])));
+        case Kind::Dot: {
+            const auto a = values_of(q[0]);
+            const auto b = values_of(q[1]);
+            return answer_of(AnswerShape::Scalar, {dot(q[0], q[1])},
+                             {solvers::dot_form(a, solvers::guessed_forms(a), b, solvers::guessed_forms(b))});
+        }
+        case Kind::Add: return answer_of(AnswerShape::Quaternion, values_of(q[0] + q[1]));
+        case Kind::Combine: return answer_of(AnswerShape::Quaternion, values_of(p.scalars[0] * q[0] + p.scalars[1] * q[1]));
+        case Kind::Product: return answer_of(AnswerShape::Quaternion, values_of(q[0] * q[1]));
+        case Kind::Rotation:
+        case Kind::Exp: return answer_of(AnswerShape::Quaternion, values_of(rotation_quaternion(*p.axis, *p.angle)));
+        case Kind::Angle: {
+            const Quaternion u1 = unit_of(q[0], "the angle is undefined for the zero quaternion q1");
+            const Quaternion u2 = unit_of(q[1], "the angle is undefined for the zero quaternion q2");
+            return answer_of(AnswerShape::Angle, {acos_of(dot(u1, u2)).degrees});
+        }
+        case Kind::Vector: return answer_of(AnswerShape::Quaternion, values_of(Quaternion::pure(*p.vector)));
+        case Kind::Rotate: {
+            const Quaternion rotation = q.empty() ? rotation_quaternion(*p.axis, *p.angle)
+                                                  : unit_of(q[0], "the zero quaternion is not a rotation");
+            return answer_of(AnswerShape::Vector, values_of(rotate(rotation, *p.vector)));
+        }
+        case Kind::Matrix:
+            return answer_of(AnswerShape::Matrix,
+                             values_of(rotation_matrix(unit_of(q[0], "the zero quaternion has no rotation matrix"))));
+        case Kind::Rodrigues: return answer_of(AnswerShape::Matrix, values_of(rodrigues_matrix(*p.axis, *p.angle)));
     }
     throw MathError("unknown kind of problem");
 }
@@ -92,9 +186,15 @@ Solution dispatch(const Problem& p) {
 } // namespace
 
 Solution solve(const Problem& problem) {
+    require_operands(problem);
     Solution solution = dispatch(problem);
     solution.problem = problem;
     return solution;
+}
+
+Answer solve_answer(const Problem& problem) {
+    require_operands(problem);
+    return dispatch_answer(problem);
 }
 
 } // namespace qtutor

@@ -10,4 +10,9 @@ namespace qtutor {
 // OverflowError when exact numbers grow too large.
 Solution solve(const Problem& problem);
 
+// The answer alone, for graders and for verifying keys: the shape, values and
+// forms solve(problem).answer has, computed without recording any step (its
+// display is empty). Throws as solve() does.
+Answer solve_answer(const Problem& problem);
+
 } // namespace qtutor

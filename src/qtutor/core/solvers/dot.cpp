@@ -11,7 +11,24 @@ namespace {
 
 NumberForm form_at(const Forms& forms, std::size_t i) { return i < forms.size() ? forms[i] : NumberForm::Textbook; }
 
+// A product with a factor written 1/√6 keeps that form: 1/(2√6), as in Example 7.1.
+bool keeps_root_form(NumberForm fa, NumberForm fb, const Number& term) {
+    return (fa == NumberForm::RootInDenominator || fb == NumberForm::RootInDenominator) &&
+           root_form(term) == NumberForm::RootInDenominator;
+}
+
 } // namespace
+
+NumberForm dot_form(const std::vector<Number>& a, const Forms& fa, const std::vector<Number>& b, const Forms& fb) {
+    bool root_terms = false;
+    Number value(0);
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+        const Number term = a[i] * b[i];
+        value += term;
+        if (!term.is_zero() && keeps_root_form(form_at(fa, i), form_at(fb, i), term)) root_terms = true;
+    }
+    return root_terms ? root_form(value) : NumberForm::Textbook;
+}
 
 DotWork dot_chain(const Expr& lhs, const DotOperand& a, const DotOperand& b, bool show_terms) {
     if (a.values.size() != b.values.size()) throw std::logic_error("dot_chain: operands of different sizes");
@@ -26,9 +43,7 @@ DotWork dot_chain(const Expr& lhs, const DotOperand& a, const DotOperand& b, boo
         const Number term = a.values[i] * b.values[i];
         value += term;
         if (term.is_zero()) continue;
-        // A product with a factor written 1/√6 keeps that form: 1/(2√6), as in Example 7.1.
-        const bool keep_root = (fa == NumberForm::RootInDenominator || fb == NumberForm::RootInDenominator) &&
-                               root_form(term) == NumberForm::RootInDenominator;
+        const bool keep_root = keeps_root_form(fa, fb, term);
         root_terms = root_terms || keep_root;
         terms.push_back(ex::num(term, keep_root ? NumberForm::RootInDenominator : NumberForm::Textbook));
     }

@@ -28,6 +28,9 @@ struct DotWork {
 // least two of them, as Example 7.1 does.
 DotWork dot_chain(const Expr& lhs, const DotOperand& a, const DotOperand& b, bool show_terms);
 
+// The form dot_chain gives the value of a • b written in forms fa and fb.
+NumberForm dot_form(const std::vector<Number>& a, const Forms& fa, const std::vector<Number>& b, const Forms& fb);
+
 // Kind dot: q₁ • q₂ (Example 5.a.1).
 Solution solve_dot(const Quaternion& q1, const Quaternion& q2);
 

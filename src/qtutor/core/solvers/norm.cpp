@@ -24,16 +24,20 @@ Step length_step(const Quaternion& q, const Expr& name) {
     return step("length.root", chain(std::move(items)));
 }
 
+Forms normalized_forms(const Quaternion& unit, const Number& length) {
+    // Dividing by an irrational L(q) leaves the root in the denominator, as the chapter writes it.
+    const bool root_divisor = !(length.is_exact() && length.exact().is_rational());
+    Forms forms;
+    for (const auto& c : unit.components()) forms.push_back(root_divisor ? root_form(c) : NumberForm::Textbook);
+    return forms;
+}
+
 Normalization normalization(const Quaternion& q, const Expr& name, const Expr& result_name) {
     if (q.is_zero()) throw MathError("the zero quaternion cannot be normalized: N(q) = 0");
     const Number l = length(q);
     Normalization result;
     result.value = normalized(q);
-    // Dividing by an irrational L(q) leaves the root in the denominator, as the chapter writes it.
-    const bool root_divisor = !(l.is_exact() && l.exact().is_rational());
-    for (const auto& c : result.value.components()) {
-        result.forms.push_back(root_divisor ? root_form(c) : NumberForm::Textbook);
-    }
+    result.forms = normalized_forms(result.value, l);
     result.steps.push_back(norm_step(q, name));
     result.steps.push_back(length_step(q, name));
     result.steps.push_back(step("normalize.divide",

@@ -20,6 +20,8 @@ struct Normalization {
     Quaternion value;
     Forms forms;             // 1/√7 when L(q) is irrational (Example 2.5), else Textbook
 };
+// The forms of q/L(q)'s components, given L(q): 1/√7 when L(q) is irrational.
+Forms normalized_forms(const Quaternion& unit, const Number& length);
 // Normalizes q the way Examples 2.4 and 2.5 do, naming q `name` and the result
 // `result_name`. Throws MathError for the zero quaternion.
 Normalization normalization(const Quaternion& q, const Expr& name, const Expr& result_name);
