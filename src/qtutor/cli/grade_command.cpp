@@ -93,11 +93,12 @@ int run_grade(const GradeOptions& options, std::ostream& out, std::ostream& err)
     };
     // Each item solved once however many answer it (every student of a key made
     // without a roster has the same items); bounded, for a roster key's many items.
+    // Without steps: checking needs only the answer.
     std::unordered_map<const KeyItem*, CheckableItem> solved;
     auto checkable = [&](const KeyItem& key_item) -> const CheckableItem& {
         if (const auto it = solved.find(&key_item); it != solved.end()) return it->second;
         if (solved.size() >= 256) solved.clear();
-        return solved.emplace(&key_item, key.checkable(key_item)).first->second;
+        return solved.emplace(&key_item, key.checkable(key_item, WorkedSteps::Omitted)).first->second;
     };
     read_csv_rows<3>(
         options.answers, {"student_id", "item", "answer"},

@@ -246,10 +246,11 @@ KeyItem read_item_fields(const ItemFields& f, json& item, json& stored_answer) {
 
 std::string number_text(double x) { return fmt::format("{:.10g}", x); }
 
-// The item's operands read back and solved; Error with the item's path when they do not.
-Solution solve_item(const std::string& file, const std::string& path, const KeyItem& item) {
+// The answer of the item's operands read back (no steps: only the answer is compared);
+// Error with the item's path when they cannot be read or solved.
+Answer solve_item(const std::string& file, const std::string& path, const KeyItem& item) {
     try {
-        return solve(read_problem(item.kind, item.operands));
+        return solve_answer(read_problem(item.kind, item.operands));
     } catch (const InputError& e) {
         throw Error(fmt::format("{}: {}.parameters.operands: cannot be read back: {}", file, path, e.what()));
     } catch (const Error& e) {
@@ -584,8 +585,7 @@ private:
                                               : !m_scope.first_variant_only || m_variants.empty();
         if (in_scope) {
             for (auto& pending : m_pending) {
-                const Solution fresh = solve_item(m_file, pending.path, pending.item);
-                compare_stored_answer(m_file, pending, fresh.answer);
+                compare_stored_answer(m_file, pending, solve_item(m_file, pending.path, pending.item));
                 m_variant.items.push_back(std::move(pending.item));
             }
         }
@@ -668,9 +668,12 @@ const KeyVariant& AnswerKey::variant(const std::optional<std::string>& student_i
     throw Error(fmt::format("{} has no student '{}' (students: {})", m_file_name, *student_id, id_list(m_variants)));
 }
 
-CheckableItem AnswerKey::checkable(const KeyItem& item) const {
+CheckableItem AnswerKey::checkable(const KeyItem& item, WorkedSteps steps) const {
     try {
-        return CheckableItem{&item, solve(read_problem(item.kind, item.operands))};
+        Problem problem = read_problem(item.kind, item.operands);
+        if (steps == WorkedSteps::Recorded) return CheckableItem{&item, solve(problem)};
+        Answer answer = solve_answer(problem);
+        return CheckableItem{&item, Solution{std::move(problem), {}, {}, std::move(answer), {}}};
     } catch (const Error& e) {
         throw Error(fmt::format("{}: item {}: {}", m_file_name, item.id, e.what()));
     }

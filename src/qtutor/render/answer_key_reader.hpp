@@ -41,6 +41,9 @@ struct KeyVariant {
     const KeyItem* find_item(std::string_view item_id) const;
 };
 
+// Whether a solution is worked out step by step or only its answer computed.
+enum class WorkedSteps { Recorded, Omitted };
+
 // An item ready to be checked: its problem solved afresh (the solution's answer
 // is the authority; the key's stored answer was only compared with it) and the
 // key's policy. `solution.steps` is the worked solution for --show-steps.
@@ -83,9 +86,11 @@ public:
     // The variant of the student id, or nullptr.
     const KeyVariant* find_variant(std::string_view student_id) const;
 
-    // The item read back from its operands and solved. Throws Error only for an
-    // item the reader did not verify (outside its scope).
-    CheckableItem checkable(const KeyItem& item) const;
+    // The item read back from its operands and solved: with its steps, or only its
+    // answer (the solution's steps, given and display then empty; enough to check,
+    // and much faster for a grader). Throws Error only for an item the reader did
+    // not verify (outside its scope).
+    CheckableItem checkable(const KeyItem& item, WorkedSteps steps = WorkedSteps::Recorded) const;
 
 private:
     std::string m_file_name;
