@@ -191,20 +191,33 @@ CheckResult check_answer_with(const Problem& problem, const Answer& expected, st
         throw std::invalid_argument("check_answer: the expected answer has " + std::to_string(expected.values.size()) +
                                     " values, not the " + std::to_string(answer_value_count(shape)) + " of its shape");
     }
-    std::vector<Mistake> mistakes;
-    try {
-        mistakes = solved ? common_mistakes(problem, *solved) : common_mistakes(problem);
-    } catch (const Error&) {
-        // a problem the solver cannot do has no mistakes to name; the answer is still checked
-    }
-    std::vector<AnswerShape> other_shapes;
-    for (const auto& m : mistakes) {
-        if (m.shape != shape && std::find(other_shapes.begin(), other_shapes.end(), m.shape) == other_shapes.end()) {
-            other_shapes.push_back(m.shape);
+    // The mistakes are computed only when needed (most answers read in the expected
+    // shape and are right), which is what makes grading fast.
+    std::optional<std::vector<Mistake>> mistakes_made;
+    auto mistakes = [&]() -> const std::vector<Mistake>& {
+        if (!mistakes_made) {
+            mistakes_made.emplace();
+            try {
+                *mistakes_made = solved ? common_mistakes(problem, *solved) : common_mistakes(problem);
+            } catch (const Error&) {
+                // a problem the solver cannot do has no mistakes to name; the answer is still checked
+            }
         }
-    }
+        return *mistakes_made;
+    };
 
-    const ReadAnswer read = read_answer(student_text, shape, other_shapes);
+    // The expected shape first, as read_answer(text, shape, also) does; the shapes
+    // of the mistakes only when the answer does not read in it.
+    ReadAnswer read = read_answer(student_text, shape);
+    if (std::holds_alternative<InvalidAnswer>(read)) {
+        std::vector<AnswerShape> other_shapes;
+        for (const auto& m : mistakes()) {
+            if (m.shape != shape && std::find(other_shapes.begin(), other_shapes.end(), m.shape) == other_shapes.end()) {
+                other_shapes.push_back(m.shape);
+            }
+        }
+        if (!other_shapes.empty()) read = read_answer(student_text, shape, other_shapes);
+    }
     if (const auto* bad = std::get_if<InvalidAnswer>(&read)) return invalid(*bad);
     const StudentAnswer& s = std::get<StudentAnswer>(read);
     const bool negation_allowed = policy.accept_negated && shape == AnswerShape::Quaternion;
@@ -214,7 +227,7 @@ CheckResult check_answer_with(const Problem& problem, const Answer& expected, st
     if (s.radians) add_note(result, "given_in_radians");
     if (s.shape != shape) {
         // Read only because a mistake has this shape: name it, or refuse the shape.
-        for (const auto& m : mistakes) {
+        for (const auto& m : mistakes()) {
             if (m.shape == s.shape && all_equal(compare_all(s, m.values, policy, false), m.values.size())) {
                 result.verdict = Verdict::Incorrect;
                 result.mistake = m.key;
@@ -254,7 +267,7 @@ CheckResult check_answer_with(const Problem& problem, const Answer& expected, st
         }
     }
     result.verdict = any_right ? Verdict::PartiallyCorrect : Verdict::Incorrect;
-    for (const auto& m : mistakes) {
+    for (const auto& m : mistakes()) {
         if (m.shape != shape) continue;
         if (all_equal(compare_all(s, m.values, policy, false), m.values.size()) ||
             (negation_allowed && all_equal(compare_all(s, m.values, policy, true), m.values.size()))) {
