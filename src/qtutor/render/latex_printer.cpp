@@ -7,8 +7,6 @@
 #include <utility>
 #include <vector>
 
-#include <fmt/format.h>
-
 #include "qtutor/render/latex_text.hpp"
 #include "qtutor/render/number_layout.hpp"
 #include "qtutor/render/print_support.hpp"
@@ -82,8 +80,8 @@ private:
 
     static std::string surd(std::int64_t coefficient, std::int64_t radicand) {
         if (radicand == 1) return std::to_string(coefficient);
-        if (coefficient == 1) return fmt::format("\\sqrt{{{}}}", radicand);
-        return fmt::format("{}\\sqrt{{{}}}", coefficient, radicand);
+        if (coefficient == 1) return "\\sqrt{" + std::to_string(radicand) + "}";
+        return std::to_string(coefficient) + "\\sqrt{" + std::to_string(radicand) + "}";
     }
 
     Piece number(const Number& n, NumberForm form) const {
@@ -102,8 +100,8 @@ private:
             return piece;
         }
         if (layout.denominator_radicand > 1) {
-            piece.text = fmt::format("{}\\frac{{{}}}{{{}}}", sign, layout.numerator[0].coefficient,
-                                     surd(layout.denominator, layout.denominator_radicand));
+            piece.text = sign + "\\frac{" + std::to_string(layout.numerator[0].coefficient) + "}{" +
+                         surd(layout.denominator, layout.denominator_radicand) + "}";
             piece.form = Form::Slash;
             return piece;
         }
@@ -114,7 +112,7 @@ private:
             top += surd(term.coefficient, term.radicand);
         }
         if (layout.denominator > 1) {
-            piece.text = fmt::format("{}\\frac{{{}}}{{{}}}", sign, top, layout.denominator);
+            piece.text = sign + "\\frac{" + top + "}{" + std::to_string(layout.denominator) + "}";
             piece.form = Form::Slash;
         } else {
             piece.text = sign + top;
@@ -281,7 +279,7 @@ private:
         case Function::Skew: name = "\\operatorname{Skew}"; break;
         case Function::Exp: return {"e^{" + argument + "}", Form::Power};
         }
-        return {fmt::format("{}({})", name, argument), Form::Atom, false, name.front() == '\\'};
+        return {std::string(name) + "(" + argument + ")", Form::Atom, false, name.front() == '\\'};
     }
 
     Piece degrees(const ExprNode& node) {

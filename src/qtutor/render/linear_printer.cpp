@@ -7,7 +7,6 @@
 #include <utility>
 #include <vector>
 
-#include <fmt/format.h>
 
 #include "qtutor/render/number_layout.hpp"
 #include "qtutor/render/print_support.hpp"
@@ -149,15 +148,15 @@ private:
     }
 
     std::string root_of(std::int64_t radicand) const {
-        if (m_tokens.unicode) return fmt::format("{}{}", m_tokens.root, radicand);
-        return fmt::format("{}({})", m_tokens.root, radicand);
+        if (m_tokens.unicode) return std::string(m_tokens.root) + std::to_string(radicand);
+        return std::string(m_tokens.root) + "(" + std::to_string(radicand) + ")";
     }
 
     // c√s with c = 1 written as √s alone.
     std::string surd(std::int64_t coefficient, std::int64_t radicand) const {
         if (radicand == 1) return std::to_string(coefficient);
         if (coefficient == 1) return root_of(radicand);
-        return fmt::format("{}{}{}", coefficient, m_tokens.times_root, root_of(radicand));
+        return std::to_string(coefficient) + std::string(m_tokens.times_root) + root_of(radicand);
     }
 
     Piece number(const Number& n, NumberForm form) {
@@ -177,8 +176,8 @@ private:
         }
         if (layout.denominator_radicand > 1) {
             const std::string below = surd(layout.denominator, layout.denominator_radicand);
-            piece.text = fmt::format("{}{}/{}", sign, layout.numerator[0].coefficient,
-                                     layout.denominator == 1 ? below : wrap(below));
+            piece.text = sign + std::to_string(layout.numerator[0].coefficient) + "/" +
+                         (layout.denominator == 1 ? below : wrap(below));
             piece.form = Form::Slash;
             return piece;
         }
@@ -189,8 +188,7 @@ private:
             top += surd(term.coefficient, term.radicand);
         }
         if (layout.denominator > 1) {
-            piece.text = fmt::format("{}{}/{}", sign, layout.numerator.size() > 1 ? wrap(top) : top,
-                                     layout.denominator);
+            piece.text = sign + (layout.numerator.size() > 1 ? wrap(top) : top) + "/" + std::to_string(layout.denominator);
             piece.form = Form::Slash;
         } else {
             piece.text = sign + top;
@@ -392,7 +390,7 @@ private:
 
     Piece root(const ExprNode& node) {
         const Piece inner = print(child(node, 0));
-        if (!m_tokens.unicode) return {fmt::format("{}({})", m_tokens.root, inner.text), Form::Atom, false, true};
+        if (!m_tokens.unicode) return {std::string(m_tokens.root) + "(" + inner.text + ")", Form::Atom, false, true};
         const bool parens = inner.negative || inner.form != Form::Atom;
         return {std::string(m_tokens.root) + (parens ? wrap(inner.text) : inner.text), Form::Root};
     }
@@ -425,7 +423,7 @@ private:
         case Function::Exp: return {"e^(" + argument + ")", Form::Power};
         }
         const bool word = name.size() > 1;
-        return {fmt::format("{}({})", name, argument), Form::Atom, false, word};
+        return {std::string(name) + "(" + argument + ")", Form::Atom, false, word};
     }
 
     Piece degrees(const ExprNode& node) {

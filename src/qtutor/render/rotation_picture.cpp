@@ -1,11 +1,10 @@
 #include "qtutor/render/rotation_picture.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "qtutor/core/expr.hpp"
 #include "qtutor/core/quaternion.hpp"
@@ -536,7 +535,11 @@ std::optional<RotationPicture> rotation_picture(const Solution& solution) {
 }
 
 std::string picture_number(double value) {
-    std::string out = fmt::format("{:.3f}", value);
+    // std::to_chars: the same digits as printf's %.3f, without parsing a format (thousands per page).
+    char buffer[64];
+    const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 3);
+    if (error != std::errc{}) throw std::logic_error("picture_number: a coordinate beyond any picture");
+    std::string out(buffer, end);
     while (out.back() == '0') out.pop_back();
     if (out.back() == '.') out.pop_back();
     if (out == "-0") out = "0";

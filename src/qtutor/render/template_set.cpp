@@ -190,7 +190,10 @@ std::string TemplateSet::render(std::string_view name, const nlohmann::json& dat
         partials.emplace(partial_name, mustache::data{mustache::partial{[text] { return *text; }}});
     }
     const std::string folder(name.substr(0, name.rfind('/') + 1));
-    check_no_cycle(std::string(name), folder, {});
+    if (!m_acyclic.contains(name)) {
+        check_no_cycle(std::string(name), folder, {});
+        m_acyclic.emplace(name);
+    }
 
     mustache::mustache tmpl{main.text};
     if (!tmpl.is_valid()) throw Error(main.origin + ": not a valid mustache template: " + located(tmpl.error_message(), main.text));

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,6 +59,9 @@ private:
     void check_no_cycle(const std::string& name, const std::string& folder, std::vector<std::string> path) const;
 
     std::map<std::string, Entry, std::less<>> m_templates;
+    // The names whose partials were already checked for cycles: a roster renders
+    // the same four templates for every student.
+    mutable std::set<std::string, std::less<>> m_acyclic;
 };
 
 } // namespace qtutor
