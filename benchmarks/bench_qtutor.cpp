@@ -82,9 +82,21 @@ void BM_Solve(benchmark::State& state, Kind kind) {
     }
 }
 
+// The answer alone, as the grader and the key's verification compute it.
+void BM_SolveAnswer(benchmark::State& state, Kind kind) {
+    const Problem problem = example_problem(kind);
+    for (auto _ : state) {
+        Answer a = solve_answer(problem);
+        benchmark::DoNotOptimize(a);
+    }
+}
+
 void register_solvers() {
     for (const KindInfo& info : all_kinds()) {
         benchmark::RegisterBenchmark(("BM_Solve/" + std::string(info.name)).c_str(), BM_Solve, info.kind);
+    }
+    for (const KindInfo& info : all_kinds()) {
+        benchmark::RegisterBenchmark(("BM_SolveAnswer/" + std::string(info.name)).c_str(), BM_SolveAnswer, info.kind);
     }
 }
 

@@ -7,15 +7,19 @@
 //                                                     and writes the answers' exact values
 //
 // The mix is one exercise a line: the kind and its operands as `qtutor solve KIND OPERANDS...`
-// reads them, tab-separated. Solving means what `qtutor solve` computes (the steps and the exact
-// answer), without rendering; reading the operands is not timed.
-#include <ctime>
+// reads them, tab-separated. It is solved two ways, each timed: what `qtutor solve` computes (the
+// steps and the exact answer) without rendering, and the exact answer alone (solve_answer, what
+// the grader uses); the two must agree. Reading the operands is not timed.
+
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "qtutor/core/exercise_generator.hpp"
@@ -100,19 +104,44 @@ int run_mix(const std::string& mix_path, const std::string& answers_path) {
     }
 
     // CPU time of the process, like sympy_baseline.py: the figures hold on a loaded machine too.
+    // Each way is repeated for about a second.
+    const auto time_per_exercise = [&](auto&& solve_all) {
+        std::size_t rounds = 0;
+        const double start = cpu_seconds();
+        double elapsed = 0;
+        while (rounds < 3 || elapsed < 1.0) {
+            solve_all();
+            ++rounds;
+            elapsed = cpu_seconds() - start;
+        }
+        return std::pair{elapsed / static_cast<double>(rounds * problems.size()), rounds};
+    };
     std::vector<Solution> solutions;
-    std::size_t rounds = 0;
     std::size_t steps = 0;
-    const double start = cpu_seconds();
-    double elapsed = 0;
-    while (rounds < 3 || elapsed < 1.0) {
+    const auto [seconds, rounds] = time_per_exercise([&] {
         solutions.clear();
         for (const auto& p : problems) solutions.push_back(solve(p));
         steps += solutions.back().steps.size();
-        ++rounds;
-        elapsed = cpu_seconds() - start;
+    });
+    std::vector<Answer> answers;
+    const auto [answer_seconds, answer_rounds] = time_per_exercise([&] {
+        answers.clear();
+        for (const auto& p : problems) answers.push_back(solve_answer(p));
+    });
+    // The two ways must agree, or the second figure would time something else.
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+        const auto& worked = solutions[i].answer.values;
+        const auto& alone = answers[i].values;
+        bool same = worked.size() == alone.size();
+        for (std::size_t k = 0; same && k < worked.size(); ++k) {
+            same = worked[k].is_exact() ? alone[k].is_exact() && alone[k] == worked[k]
+                                        : std::fabs(alone[k].to_double() - worked[k].to_double()) < 1e-9;
+        }
+        if (!same) {
+            std::cerr << "qtutor_solve_mix: solve_answer differs from solve on line " << i + 1 << "\n";
+            return 1;
+        }
     }
-    const double seconds = elapsed / static_cast<double>(rounds * problems.size());
 
     std::ofstream out(answers_path, std::ios::binary);
     for (const auto& s : solutions) {
@@ -126,8 +155,10 @@ int run_mix(const std::string& mix_path, const std::string& answers_path) {
         return 2;
     }
     std::cout << "qtutor solved " << problems.size() << " exercises " << rounds << " times: " << seconds * 1e6
-              << " us CPU per exercise\n";
+              << " us CPU per exercise with the steps; " << answer_rounds << " times: " << answer_seconds * 1e6
+              << " us for the answers alone (solve_answer)\n";
     std::cout << "seconds_per_exercise " << seconds << "\n";
+    std::cout << "seconds_per_exercise_answers_only " << answer_seconds << "\n";
     return steps > 0 ? 0 : 1;
 }
 

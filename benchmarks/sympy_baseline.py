@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The baseline a user would otherwise write: the answers of qtutor's exercise mix computed with SymPy.
 
-    sympy_baseline.py MIX.tsv QTUTOR_ANSWERS.tsv QTUTOR_SECONDS_PER_EXERCISE
+    sympy_baseline.py MIX.tsv QTUTOR_ANSWERS.tsv QTUTOR_SECONDS_PER_EXERCISE [QTUTOR_ANSWERS_ONLY_SECONDS]
 
 MIX.tsv has one exercise a line: the kind and its operands as `qtutor solve KIND OPERANDS...`
 reads them, tab-separated (benchmarks/make_solve_mix.py writes it from an answer key).
@@ -12,8 +12,8 @@ For every exercise this script computes the exact answer with SymPy (sympy.Quate
 has the operation, each component simplified with sympy.simplify, as one would to get a clean
 answer), timing only that computation in CPU seconds (no parsing, no comparison), then compares it with
 qtutor's: exact answers must be equal exactly (their difference simplifies to 0, or agrees to
-50 digits), decimals within 1e-9. Prints both times per exercise and their ratio; exits 1 when
-any answer differs.
+50 digits), decimals within 1e-9. Prints the times per exercise and the ratios (qtutor with its
+steps, and qtutor's answers alone when that time is given); exits 1 when any answer differs.
 """
 
 import sys
@@ -130,11 +130,12 @@ def agree(mine, theirs):
 
 
 def main():
-    if len(sys.argv) != 4:
+    if len(sys.argv) not in (4, 5):
         sys.exit(__doc__)
     mix = [line.rstrip("\n").split("\t") for line in open(sys.argv[1], encoding="utf-8") if line.strip()]
     answers = [line.rstrip("\n").split("\t") for line in open(sys.argv[2], encoding="utf-8") if line.strip()]
     qtutor_seconds = float(sys.argv[3])
+    answers_only_seconds = float(sys.argv[4]) if len(sys.argv) == 5 else None
     if len(mix) != len(answers):
         sys.exit(f"sympy_baseline: {len(mix)} exercises but {len(answers)} answers")
 
@@ -161,6 +162,9 @@ def main():
     print(f"SymPy {sp.__version__} (python3 {sys.version.split()[0]}): {seconds * 1e3:10.3f} ms CPU per exercise")
     print(f"qtutor solve (steps recorded): {qtutor_seconds * 1e3:10.6f} ms CPU per exercise")
     print(f"ratio: qtutor is {seconds / qtutor_seconds:,.0f} times faster")
+    if answers_only_seconds is not None:
+        print(f"qtutor answers alone (no steps, as SymPy): {answers_only_seconds * 1e3:10.6f} ms CPU per exercise")
+        print(f"ratio: qtutor is {seconds / answers_only_seconds:,.0f} times faster")
     sys.exit(1 if wrong else 0)
 
 
