@@ -43,6 +43,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(KainjowMustache REQUIRED)
 find_package(Fccp REQUIRED)
+find_package(Threads REQUIRED)
 # Line editing and history at the `qtutor practice` prompt (Debian libedit-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Libedit REQUIRED IMPORTED_TARGET libedit)

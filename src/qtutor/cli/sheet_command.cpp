@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -62,6 +63,12 @@ struct VariantPlan {
     std::optional<StudentInfo> student;
     fs::path folder; // relative to the output folder; empty for the anonymous sheet
     std::uint64_t seed;
+};
+
+// A variant's worksheet and answer key in one format.
+struct Documents {
+    std::string worksheet;
+    std::string answer_key;
 };
 
 std::vector<VariantPlan> plan_variants(const SheetOptions& options) {
@@ -143,20 +150,25 @@ int run_sheet(const SheetOptions& options) {
     const bool with_roster = !options.students.empty();
 
     OutputFiles out(options.out, options.force);
-    std::vector<fs::path> planned;
-    // The SVG files a Markdown answer key links to, the same names for every variant.
+    // Before any work, so that nothing is lost: every file of the run is checked,
+    // a variant at a time (a roster's list of files is not kept). The SVG files a
+    // Markdown answer key links to have the same names for every variant.
     const std::vector<std::string> pictures = formats.markdown && !options.no_pictures
                                                   ? planned_picture_files(sections, options.count, spec)
                                                   : std::vector<std::string>{};
+    std::size_t file_count = 0;
     for (const auto& plan : plans) {
-        const auto files = variant_files(plan, formats);
-        planned.insert(planned.end(), files.begin(), files.end());
-        for (const auto& picture : pictures) planned.push_back(plan.folder / picture);
+        std::vector<fs::path> files = variant_files(plan, formats);
+        for (const auto& picture : pictures) files.push_back(plan.folder / picture);
+        out.refuse_existing(files);
+        file_count += files.size();
     }
-    if (formats.json) planned.push_back("answer-key.json");
-    if (formats.moodle) planned.push_back("moodle.xml");
-    if (formats.pdf && with_roster) planned.push_back("worksheets.pdf");
-    out.refuse_existing(planned); // before any work: nothing is lost
+    std::vector<fs::path> shared_files;
+    if (formats.json) shared_files.push_back("answer-key.json");
+    if (formats.moodle) shared_files.push_back("moodle.xml");
+    if (formats.pdf && with_roster) shared_files.push_back("worksheets.pdf");
+    out.refuse_existing(shared_files);
+    file_count += shared_files.size();
 
     SheetHeader header{options.title, options.school, options.course, options.date, options.points};
     header.pictures = !options.no_pictures;
@@ -185,6 +197,25 @@ int run_sheet(const SheetOptions& options) {
             Solution solution = solve(exercise.problem);
             variant.items.push_back({std::move(exercise), std::move(solution)});
         }
+        // Three pieces of work that only read the variant, run side by side (two
+        // cores): the streamed JSON key and Moodle bank (each writer owns its file),
+        // the LaTeX documents, and here the Markdown ones. Only this thread writes
+        // through `out`. The futures are declared after the variant, so that leaving
+        // the loop early (an error) waits for them before the variant goes.
+        std::future<void> streamed;
+        if (key || moodle) {
+            streamed = std::async(std::launch::async, [&] {
+                if (key) key->add(variant);
+                if (moodle) moodle->add(variant);
+            });
+        }
+        std::future<Documents> latex;
+        if (formats.latex || formats.pdf) {
+            latex = std::async(std::launch::async, [&] {
+                return Documents{render_worksheet(header, variant, DocumentFormat::Latex, templates, print_options),
+                                 render_answer_key(header, variant, DocumentFormat::Latex, templates, print_options)};
+            });
+        }
         if (formats.markdown) {
             out.write(plan.folder / "worksheet.md",
                       render_worksheet(header, variant, DocumentFormat::Markdown, templates, print_options));
@@ -199,18 +230,16 @@ int run_sheet(const SheetOptions& options) {
                 }
             }
         }
-        if (formats.latex || formats.pdf) {
-            const std::string worksheet = render_worksheet(header, variant, DocumentFormat::Latex, templates, print_options);
-            const std::string answer_key =
-                render_answer_key(header, variant, DocumentFormat::Latex, templates, print_options);
+        if (latex.valid()) {
+            const Documents tex = latex.get(); // rethrows what rendering threw
             if (formats.latex) {
-                out.write(plan.folder / "worksheet.tex", worksheet);
-                out.write(plan.folder / "answer-key.tex", answer_key);
+                out.write(plan.folder / "worksheet.tex", tex.worksheet);
+                out.write(plan.folder / "answer-key.tex", tex.answer_key);
             }
             if (formats.pdf) {
-                compile_pdf(*pdflatex, worksheet, out.staged_path(plan.folder / "worksheet.pdf"));
+                compile_pdf(*pdflatex, tex.worksheet, out.staged_path(plan.folder / "worksheet.pdf"));
                 out.adopt(plan.folder / "worksheet.pdf");
-                compile_pdf(*pdflatex, answer_key, out.staged_path(plan.folder / "answer-key.pdf"));
+                compile_pdf(*pdflatex, tex.answer_key, out.staged_path(plan.folder / "answer-key.pdf"));
                 out.adopt(plan.folder / "answer-key.pdf");
             }
         }
@@ -220,8 +249,7 @@ int run_sheet(const SheetOptions& options) {
             out.write(plan.folder / "answer-key.html",
                       render_answer_key(header, variant, DocumentFormat::Html, templates, print_options));
         }
-        if (key) key->add(variant);
-        if (moodle) moodle->add(variant);
+        if (streamed.valid()) streamed.get(); // rethrows what the writers threw
         if (formats.pdf && with_roster) for_combined_pdf.push_back(std::move(variant));
         progress.advance(plan.student ? plan.student->id : "sheet");
     }
@@ -243,7 +271,7 @@ int run_sheet(const SheetOptions& options) {
         out.adopt("moodle.xml");
     }
     out.commit();
-    progress.done(fmt::format("wrote {} file(s) to {}", planned.size(), options.out));
+    progress.done(fmt::format("wrote {} file(s) to {}", file_count, options.out));
     return 0;
 }
 

@@ -190,9 +190,12 @@ std::string TemplateSet::render(std::string_view name, const nlohmann::json& dat
         partials.emplace(partial_name, mustache::data{mustache::partial{[text] { return *text; }}});
     }
     const std::string folder(name.substr(0, name.rfind('/') + 1));
-    if (!m_acyclic.contains(name)) {
-        check_no_cycle(std::string(name), folder, {});
-        m_acyclic.emplace(name);
+    {
+        const std::lock_guard lock(m_acyclic->mutex);
+        if (!m_acyclic->names.contains(name)) {
+            check_no_cycle(std::string(name), folder, {});
+            m_acyclic->names.emplace(name);
+        }
     }
 
     mustache::mustache tmpl{main.text};

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <set>
 #include <string>
 #include <string_view>
@@ -59,9 +61,14 @@ private:
     void check_no_cycle(const std::string& name, const std::string& folder, std::vector<std::string> path) const;
 
     std::map<std::string, Entry, std::less<>> m_templates;
-    // The names whose partials were already checked for cycles: a roster renders
-    // the same four templates for every student.
-    mutable std::set<std::string, std::less<>> m_acyclic;
+    // The names whose partials were already checked for cycles (a roster renders
+    // the same templates for every student), shared by copies; render may be
+    // called from several threads at once.
+    struct AcyclicNames {
+        std::mutex mutex;
+        std::set<std::string, std::less<>> names;
+    };
+    std::shared_ptr<AcyclicNames> m_acyclic = std::make_shared<AcyclicNames>();
 };
 
 } // namespace qtutor
