@@ -41,13 +41,17 @@ OutputFiles::~OutputFiles() {
     fs::remove_all(m_staging, ec); // nothing half-written stays behind
 }
 
+namespace {
+
+void refuse_if_exists(const fs::path& path) {
+    if (fs::exists(path)) throw Error(fmt::format("{} exists already (use --force to overwrite)", path.string()));
+}
+
+} // namespace
+
 void OutputFiles::refuse_existing(const std::vector<fs::path>& relative_paths) const {
     if (m_force) return;
-    for (const auto& relative : relative_paths) {
-        if (fs::exists(m_root / relative)) {
-            throw Error(fmt::format("{} exists already (use --force to overwrite)", (m_root / relative).string()));
-        }
-    }
+    for (const auto& relative : relative_paths) refuse_if_exists(m_root / relative);
 }
 
 fs::path OutputFiles::staged_path(const fs::path& relative_path) {
@@ -62,7 +66,7 @@ void OutputFiles::adopt(const fs::path& relative_path) {
     if (!fs::exists(m_staging / relative_path)) {
         throw Error(fmt::format("{} was not written", relative_path.string()));
     }
-    m_files.push_back(relative_path);
+    m_files.push_back(relative_path.generic_string());
 }
 
 fs::path OutputFiles::write(const fs::path& relative_path, std::string_view text) {
@@ -71,12 +75,14 @@ fs::path OutputFiles::write(const fs::path& relative_path, std::string_view text
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     out.close();
     if (!out) throw Error(fmt::format("cannot write {}", staged.string()));
-    m_files.push_back(relative_path);
+    m_files.push_back(relative_path.generic_string());
     return staged;
 }
 
 void OutputFiles::commit() {
-    refuse_existing(m_files);
+    if (!m_force) {
+        for (const auto& relative : m_files) refuse_if_exists(m_root / relative);
+    }
     for (const auto& relative : m_files) {
         const fs::path target = m_root / relative;
         std::error_code ec;

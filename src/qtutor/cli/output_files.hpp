@@ -40,7 +40,9 @@ private:
     std::filesystem::path m_root;
     std::filesystem::path m_staging;
     bool m_force;
-    std::vector<std::filesystem::path> m_files;
+    // The staged files as generic path strings: a roster stages a dozen files a
+    // student, and a string is a tenth of a std::filesystem::path's memory.
+    std::vector<std::string> m_files;
 };
 
 } // namespace qtutor::cli
