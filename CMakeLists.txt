@@ -26,6 +26,15 @@ if(QTUTOR_SANITIZE)
   endif()
 endif()
 
+option(QTUTOR_SANITIZE_THREAD "Build every target with ThreadSanitizer (the tsan preset; scripts/test-threads)" OFF)
+if(QTUTOR_SANITIZE_THREAD)
+  if(QTUTOR_SANITIZE)
+    message(FATAL_ERROR "QTUTOR_SANITIZE and QTUTOR_SANITIZE_THREAD cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
 # Every target of ours links this to get the same warnings.
 add_library(qtutor_warnings INTERFACE)
 target_compile_options(qtutor_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
