@@ -129,9 +129,9 @@ Quaternion unit_of(const Quaternion& q, const std::string& zero_error) {
     return norm_squared(q) == Number(1) ? q : normalized(q);
 }
 
+// The answer of solve_answer: no display.
 Answer answer_of(AnswerShape shape, std::vector<Number> values, solvers::Forms forms = {}) {
-    forms.resize(values.size(), NumberForm::Textbook);
-    return Answer{shape, std::move(values), std::move(forms), {}};
+    return solvers::make_answer(shape, std::move(values), std::move(forms), {});
 }
 
 // The same values and forms as dispatch(p).answer, from the plain computations
