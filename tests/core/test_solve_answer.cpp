@@ -1,6 +1,6 @@
 // solve_answer, the grader's answer without steps, against solve(): the same
 // shape, values and forms for every kind, on generated sheets and random
-// inputs, and the same MathError for impossible problems.
+// inputs, and the same MathError, message and all, for impossible problems.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,8 +119,20 @@ TEST(SolveAnswer, RefusesWhatSolveRefuses) {
     };
     for (const Problem& p : impossible) {
         const std::string kind(kind_info(p.kind).name);
-        EXPECT_THROW(solve(p), MathError) << kind;
-        EXPECT_THROW(solve_answer(p), MathError) << kind;
+        std::string worked;
+        std::string alone;
+        try {
+            (void)solve(p);
+        } catch (const MathError& e) {
+            worked = e.what();
+        }
+        try {
+            (void)solve_answer(p);
+        } catch (const MathError& e) {
+            alone = e.what();
+        }
+        EXPECT_FALSE(worked.empty()) << kind << ": solve took an impossible problem";
+        EXPECT_EQ(alone, worked) << kind << ": solve_answer refuses it as solve does, with the same message";
     }
 }
 

@@ -1,20 +1,21 @@
 #include "qtutor/core/solve.hpp"
 
 #include <string>
+#include <string_view>
 
 #include "qtutor/core/errors.hpp"
 #include "qtutor/core/kind.hpp"
 #include "qtutor/core/quaternion.hpp"
 #include "qtutor/core/rotation.hpp"
 #include "qtutor/core/trig.hpp"
-#include "qtutor/core/solvers/answer.hpp"
-#include "qtutor/core/solvers/literals.hpp"
 #include "qtutor/core/solvers/angle_between.hpp"
+#include "qtutor/core/solvers/answer.hpp"
 #include "qtutor/core/solvers/conjugate.hpp"
 #include "qtutor/core/solvers/dot.hpp"
 #include "qtutor/core/solvers/exponential.hpp"
 #include "qtutor/core/solvers/inverse.hpp"
 #include "qtutor/core/solvers/linear_combination.hpp"
+#include "qtutor/core/solvers/literals.hpp"
 #include "qtutor/core/solvers/norm.hpp"
 #include "qtutor/core/solvers/parts.hpp"
 #include "qtutor/core/solvers/product.hpp"
@@ -123,9 +124,9 @@ Solution dispatch(const Problem& p) {
 }
 
 // q itself when it is a unit quaternion, else q/L(q), as the rotation solvers do;
-// zero_error is the MathError for the zero quaternion.
-Quaternion unit_of(const Quaternion& q, const std::string& zero_error) {
-    if (q.is_zero()) throw MathError(zero_error);
+// the zero quaternion is refused as the kind's solver refuses it.
+Quaternion unit_of(const Quaternion& q, Kind kind, std::string_view operand = {}) {
+    solvers::refuse_zero_quaternion(q, kind, operand);
     return norm_squared(q) == Number(1) ? q : normalized(q);
 }
 
@@ -145,13 +146,13 @@ Answer dispatch_answer(const Problem& p) {
         case Kind::Norm: return answer_of(AnswerShape::Scalar, {norm_squared(q[0])});
         case Kind::Length: return answer_of(AnswerShape::Scalar, {length(q[0])});
         case Kind::Normalize: {
-            if (q[0].is_zero()) throw MathError("the zero quaternion cannot be normalized: N(q) = 0");
+            solvers::refuse_zero_quaternion(q[0], Kind::Normalize);
             const Quaternion unit = normalized(q[0]);
             return answer_of(AnswerShape::Quaternion, values_of(unit), solvers::normalized_forms(unit, length(q[0])));
         }
         case Kind::Conjugate: return answer_of(AnswerShape::Quaternion, values_of(conjugate(q[0])));
         case Kind::Inverse:
-            if (q[0].is_zero()) throw MathError("the zero quaternion has no inverse: N(q) = 0");
+            solvers::refuse_zero_quaternion(q[0], Kind::Inverse);
             return answer_of(AnswerShape::Quaternion, values_of(inverse(q[0])));
         case Kind::Dot: {
             const auto a = values_of(q[0]);
@@ -165,19 +166,19 @@ Answer dispatch_answer(const Problem& p) {
         case Kind::Rotation:
         case Kind::Exp: return answer_of(AnswerShape::Quaternion, values_of(rotation_quaternion(*p.axis, *p.angle)));
         case Kind::Angle: {
-            const Quaternion u1 = unit_of(q[0], "the angle is undefined for the zero quaternion q1");
-            const Quaternion u2 = unit_of(q[1], "the angle is undefined for the zero quaternion q2");
+            const Quaternion u1 = unit_of(q[0], Kind::Angle, "1");
+            const Quaternion u2 = unit_of(q[1], Kind::Angle, "2");
             return answer_of(AnswerShape::Angle, {acos_of(dot(u1, u2)).degrees});
         }
         case Kind::Vector: return answer_of(AnswerShape::Quaternion, values_of(Quaternion::pure(*p.vector)));
         case Kind::Rotate: {
             const Quaternion rotation = q.empty() ? rotation_quaternion(*p.axis, *p.angle)
-                                                  : unit_of(q[0], "the zero quaternion is not a rotation");
+                                                  : unit_of(q[0], Kind::Rotate);
             return answer_of(AnswerShape::Vector, values_of(rotate(rotation, *p.vector)));
         }
         case Kind::Matrix:
             return answer_of(AnswerShape::Matrix,
-                             values_of(rotation_matrix(unit_of(q[0], "the zero quaternion has no rotation matrix"))));
+                             values_of(rotation_matrix(unit_of(q[0], Kind::Matrix))));
         case Kind::Rodrigues: return answer_of(AnswerShape::Matrix, values_of(rodrigues_matrix(*p.axis, *p.angle)));
     }
     throw MathError("unknown kind of problem");

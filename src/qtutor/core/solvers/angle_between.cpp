@@ -2,7 +2,6 @@
 
 #include <string>
 
-#include "qtutor/core/errors.hpp"
 #include "qtutor/core/solvers/answer.hpp"
 #include "qtutor/core/solvers/dot.hpp"
 #include "qtutor/core/solvers/names.hpp"
@@ -21,7 +20,7 @@ struct UnitInput {
 };
 
 UnitInput unit_input(const Quaternion& q, const std::string& index) {
-    if (q.is_zero()) throw MathError("the angle is undefined for the zero quaternion q" + index);
+    refuse_zero_quaternion(q, Kind::Angle, index);
     UnitInput input;
     if (norm_squared(q) == Number(1)) {
         const Forms forms = guessed_forms(values_of(q));

@@ -1,5 +1,9 @@
 #include "qtutor/core/solvers/answer.hpp"
 
+#include <stdexcept>
+#include <string>
+
+#include "qtutor/core/errors.hpp"
 #include "qtutor/core/solvers/names.hpp"
 
 namespace qtutor::solvers {
@@ -39,6 +43,18 @@ Expr given_quaternion(const Expr& name, const Quaternion& q) {
 Expr degrees_of(const Angle& angle) { return ex::degrees(ex::num(angle.degrees)); }
 
 Expr given_angle(const Angle& angle) { return named(names::theta(), degrees_of(angle)); }
+
+void refuse_zero_quaternion(const Quaternion& q, Kind kind, std::string_view operand) {
+    if (!q.is_zero()) return;
+    switch (kind) {
+        case Kind::Normalize: throw MathError("the zero quaternion cannot be normalized: N(q) = 0");
+        case Kind::Inverse: throw MathError("the zero quaternion has no inverse: N(q) = 0");
+        case Kind::Angle: throw MathError("the angle is undefined for the zero quaternion q" + std::string(operand));
+        case Kind::Rotate: throw MathError("the zero quaternion is not a rotation");
+        case Kind::Matrix: throw MathError("the zero quaternion has no rotation matrix");
+        default: throw std::logic_error("refuse_zero_quaternion: the kind takes the zero quaternion");
+    }
+}
 
 Step step(std::string phrase, Expr math, std::vector<Step> substeps) {
     return Step{std::move(phrase), std::move(math), std::move(substeps)};

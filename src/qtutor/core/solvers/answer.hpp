@@ -1,8 +1,10 @@
 #pragma once
 
+#include <string_view>
 #include <vector>
 
 #include "qtutor/core/angle.hpp"
+#include "qtutor/core/kind.hpp"
 #include "qtutor/core/matrix3.hpp"
 #include "qtutor/core/quaternion.hpp"
 #include "qtutor/core/solution.hpp"
@@ -28,6 +30,11 @@ Expr given_quaternion(const Expr& name, const Quaternion& q);
 Expr given_angle(const Angle& angle);
 // The angle as a Degrees node: 90°.
 Expr degrees_of(const Angle& angle);
+
+// Throws the kind's MathError when q is the zero quaternion, which normalize,
+// inverse, angle, rotate and matrix cannot take; `operand` names angle's q1 or
+// q2 ("1", "2"). One message per kind, for the solvers and solve_answer alike.
+void refuse_zero_quaternion(const Quaternion& q, Kind kind, std::string_view operand = {});
 
 // A Step, written in one line.
 Step step(std::string phrase, Expr math = {}, std::vector<Step> substeps = {});

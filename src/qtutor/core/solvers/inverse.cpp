@@ -1,7 +1,6 @@
 #include "qtutor/core/solvers/inverse.hpp"
 
 #include "qtutor/core/checked_int.hpp"
-#include "qtutor/core/errors.hpp"
 #include "qtutor/core/solvers/answer.hpp"
 #include "qtutor/core/solvers/conjugate.hpp"
 #include "qtutor/core/solvers/literals.hpp"
@@ -36,7 +35,7 @@ Expr unreduced_quotients(const Quaternion& conj, const Number& n) {
 } // namespace
 
 Solution solve_inverse(const Quaternion& q) {
-    if (q.is_zero()) throw MathError("the zero quaternion has no inverse: N(q) = 0");
+    refuse_zero_quaternion(q, Kind::Inverse);
     const Number n = norm_squared(q);
     const Quaternion conj = conjugate(q);
     const Quaternion inv = inverse(q);

@@ -1,6 +1,5 @@
 #include "qtutor/core/solvers/norm.hpp"
 
-#include "qtutor/core/errors.hpp"
 #include "qtutor/core/solvers/answer.hpp"
 #include "qtutor/core/solvers/names.hpp"
 
@@ -33,7 +32,7 @@ Forms normalized_forms(const Quaternion& unit, const Number& length) {
 }
 
 Normalization normalization(const Quaternion& q, const Expr& name, const Expr& result_name) {
-    if (q.is_zero()) throw MathError("the zero quaternion cannot be normalized: N(q) = 0");
+    refuse_zero_quaternion(q, Kind::Normalize);
     const Number l = length(q);
     Normalization result;
     result.value = normalized(q);

@@ -1,6 +1,5 @@
 #include "qtutor/core/solvers/rotate_vector.hpp"
 
-#include "qtutor/core/errors.hpp"
 #include "qtutor/core/rotation.hpp"
 #include "qtutor/core/solvers/answer.hpp"
 #include "qtutor/core/solvers/conjugate.hpp"
@@ -61,7 +60,7 @@ Solution rotate_with(const Quaternion& q, const std::string& subscript, Step qua
 } // namespace
 
 Solution solve_rotate(const Quaternion& q, const Vec3& u) {
-    if (q.is_zero()) throw MathError("the zero quaternion is not a rotation");
+    refuse_zero_quaternion(q, Kind::Rotate);
     Expr given = ex::list({given_quaternion(names::q(), q), named(names::arrow("u"), vector_literal(u))});
     if (norm_squared(q) == Number(1)) {
         Step given_step = step("rotate.quaternion_given", given_quaternion(names::q(), q), {norm_step(q, names::q())});

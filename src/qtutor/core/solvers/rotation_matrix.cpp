@@ -1,7 +1,6 @@
 #include "qtutor/core/solvers/rotation_matrix.hpp"
 
 
-#include "qtutor/core/errors.hpp"
 #include "qtutor/core/matrix3.hpp"
 #include "qtutor/core/rotation.hpp"
 #include "qtutor/core/solvers/answer.hpp"
@@ -55,7 +54,7 @@ Expr one_minus_value(const Number& c) {
 } // namespace
 
 Solution solve_matrix(const Quaternion& given) {
-    if (given.is_zero()) throw MathError("the zero quaternion has no rotation matrix");
+    refuse_zero_quaternion(given, Kind::Matrix);
     Solution s;
     s.given = ex::list({given_quaternion(names::q(), given)});
     Quaternion q = given;
