@@ -22,14 +22,14 @@
 #include <utility>
 #include <vector>
 
-#include "qtutor/core/exercise_generator.hpp"
-#include "qtutor/core/kind.hpp"
-#include "qtutor/core/problem_reader.hpp"
-#include "qtutor/core/random.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/render/answer_key_json.hpp"
-#include "qtutor/render/content_catalog.hpp"
-#include "qtutor/render/expr_printer.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/model/kind.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/base/random.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/render/key/answer_key_json.hpp"
+#include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/render/print/expr_printer.hpp"
 
 namespace {
 

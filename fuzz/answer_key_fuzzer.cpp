@@ -10,9 +10,9 @@
 #include <string>
 
 #include "fuzz_input.hpp"
-#include "qtutor/core/answer_checker.hpp"
-#include "qtutor/core/errors.hpp"
-#include "qtutor/render/answer_key_reader.hpp"
+#include "qtutor/core/check/answer_checker.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/render/key/answer_key_reader.hpp"
 
 namespace {
 

@@ -7,10 +7,10 @@
 #include <string_view>
 #include <variant>
 
-#include "qtutor/core/answer_checker.hpp"
-#include "qtutor/core/answer_reader.hpp"
-#include "qtutor/core/problem_reader.hpp"
-#include "qtutor/core/solve.hpp"
+#include "qtutor/core/check/answer_checker.hpp"
+#include "qtutor/core/input/answer_reader.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/solve/solve.hpp"
 
 namespace {
 

@@ -12,10 +12,10 @@
 
 #include "fuzz_input.hpp"
 #include "qtutor/cli/csv_rows.hpp"
-#include "qtutor/core/answer_checker.hpp"
-#include "qtutor/core/errors.hpp"
-#include "qtutor/core/problem_reader.hpp"
-#include "qtutor/core/solve.hpp"
+#include "qtutor/core/check/answer_checker.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/solve/solve.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 
 #include "fuzz_input.hpp"
 #include "qtutor/cli/solve_command.hpp"
-#include "qtutor/core/errors.hpp"
+#include "qtutor/core/base/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace qtutor;

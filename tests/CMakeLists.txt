@@ -44,7 +44,7 @@ target_link_libraries(test_render PRIVATE qtutor_render GTest::gtest_main qtutor
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 
 # The real content/sections.json: parsed, validated, and in step with the core tests' mirror.
-add_executable(test_content render/test_content_catalog.cpp render/test_mistake_catalog.cpp)
+add_executable(test_content catalog/test_content_catalog.cpp catalog/test_mistake_catalog.cpp)
 target_include_directories(test_content PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_content PRIVATE qtutor_render qtutor_content GTest::gtest_main qtutor_warnings)
 gtest_discover_tests(test_content DISCOVERY_TIMEOUT 60)

@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "qtutor/core/quaternion.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/render/csv_text.hpp"
-#include "qtutor/render/mistake_catalog.hpp"
+#include "qtutor/core/math/quaternion.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/render/text/csv_text.hpp"
+#include "qtutor/catalog/mistake_catalog.hpp"
 #include "support/answer_key_fixture.hpp"
 #include "support/answer_text.hpp"
 #include "support/run_process.hpp"

@@ -14,8 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "qtutor/cli/roster.hpp"
-#include "qtutor/core/errors.hpp"
-#include "qtutor/render/answer_key_reader.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/render/key/answer_key_reader.hpp"
 #include "support/answer_key_fixture.hpp"
 #include "support/run_process.hpp"
 

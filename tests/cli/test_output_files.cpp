@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "qtutor/cli/output_files.hpp"
-#include "qtutor/core/errors.hpp"
+#include "qtutor/core/base/errors.hpp"
 #include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;

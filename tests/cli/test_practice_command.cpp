@@ -10,12 +10,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "qtutor/core/exercise_generator.hpp"
-#include "qtutor/core/mistakes.hpp"
-#include "qtutor/core/practice_session.hpp"
-#include "qtutor/render/answer_key_json.hpp"
-#include "qtutor/render/content_catalog.hpp"
-#include "qtutor/render/mistake_catalog.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/check/mistakes.hpp"
+#include "qtutor/core/practice/practice_session.hpp"
+#include "qtutor/render/key/answer_key_json.hpp"
+#include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/catalog/mistake_catalog.hpp"
 #include "support/answer_key_fixture.hpp"
 #include "support/answer_text.hpp"
 #include "support/run_process.hpp"

@@ -15,7 +15,7 @@
 #include <valijson/schema_parser.hpp>
 #include <valijson/validator.hpp>
 
-#include "qtutor/core/kind.hpp"
+#include "qtutor/core/model/kind.hpp"
 #include "support/required_tool.hpp"
 #include "support/run_process.hpp"
 #include "support/scratch_folder.hpp"

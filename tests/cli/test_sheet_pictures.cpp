@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <pugixml.hpp>
 
-#include "qtutor/core/problem_reader.hpp"
-#include "qtutor/render/rotation_picture.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/render/picture/rotation_picture.hpp"
 #include "support/latex_compile.hpp"
 #include "support/run_process.hpp"
 #include "support/svg_shapes.hpp"

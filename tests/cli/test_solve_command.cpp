@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "qtutor/cli/solve_command.hpp"
-#include "qtutor/core/kind.hpp"
+#include "qtutor/core/model/kind.hpp"
 #include "support/run_process.hpp"
 
 using qtutor::testing::run_process;

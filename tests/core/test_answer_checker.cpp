@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "qtutor/core/answer_checker.hpp"
-#include "qtutor/core/problem_reader.hpp"
-#include "qtutor/core/solve.hpp"
+#include "qtutor/core/check/answer_checker.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/solve/solve.hpp"
 #include "support/answer_text.hpp"
 
 using namespace qtutor;

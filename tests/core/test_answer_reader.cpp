@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "qtutor/core/answer_reader.hpp"
-#include "qtutor/core/exact.hpp"
-#include "qtutor/core/input_lexer.hpp"
-#include "qtutor/core/input_parser.hpp"
+#include "qtutor/core/input/answer_reader.hpp"
+#include "qtutor/core/math/exact.hpp"
+#include "qtutor/core/input/input_lexer.hpp"
+#include "qtutor/core/input/input_parser.hpp"
 
 using namespace qtutor;
 

@@ -14,11 +14,11 @@
 
 #include <gtest/gtest.h>
 
-#include "qtutor/core/errors.hpp"
-#include "qtutor/core/kind.hpp"
-#include "qtutor/core/rotation.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/core/trig.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/model/kind.hpp"
+#include "qtutor/core/math/rotation.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/core/math/trig.hpp"
 
 using namespace qtutor;
 

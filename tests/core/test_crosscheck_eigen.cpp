@@ -8,8 +8,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "qtutor/core/rotation.hpp"
-#include "qtutor/core/solve.hpp"
+#include "qtutor/core/math/rotation.hpp"
+#include "qtutor/core/solve/solve.hpp"
 #include "support/random_inputs.hpp"
 
 using namespace qtutor;

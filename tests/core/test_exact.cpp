@@ -3,11 +3,11 @@
 
 #include <gtest/gtest.h>
 
-#include "qtutor/core/errors.hpp"
-#include "qtutor/core/exact.hpp"
-#include "qtutor/core/number.hpp"
-#include "qtutor/core/rational.hpp"
-#include "qtutor/core/trig.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/math/exact.hpp"
+#include "qtutor/core/math/number.hpp"
+#include "qtutor/core/math/rational.hpp"
+#include "qtutor/core/math/trig.hpp"
 
 using namespace qtutor;
 

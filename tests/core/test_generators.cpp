@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "qtutor/core/errors.hpp"
-#include "qtutor/core/exercise_generator.hpp"
-#include "qtutor/core/quaternion.hpp"
-#include "qtutor/core/rotation.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/core/trig.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/math/quaternion.hpp"
+#include "qtutor/core/math/rotation.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/core/math/trig.hpp"
 #include "support/generator_spec_fixture.hpp"
 
 namespace qtutor {

@@ -16,12 +16,12 @@
 
 #include <gtest/gtest.h>
 
-#include "qtutor/core/answer_checker.hpp"
-#include "qtutor/core/errors.hpp"
-#include "qtutor/core/exercise_generator.hpp"
-#include "qtutor/core/mistakes.hpp"
-#include "qtutor/core/problem_reader.hpp"
-#include "qtutor/core/solve.hpp"
+#include "qtutor/core/check/answer_checker.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/check/mistakes.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/solve/solve.hpp"
 #include "support/answer_text.hpp"
 #include "support/generator_spec_fixture.hpp"
 #include "support/random_inputs.hpp"

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "qtutor/core/errors.hpp"
-#include "qtutor/core/exercise_generator.hpp"
-#include "qtutor/core/mistakes.hpp"
-#include "qtutor/core/practice_session.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/check/mistakes.hpp"
+#include "qtutor/core/practice/practice_session.hpp"
 #include "support/answer_text.hpp"
 #include "support/generator_spec_fixture.hpp"
 

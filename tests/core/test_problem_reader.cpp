@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "qtutor/core/errors.hpp"
-#include "qtutor/core/kind.hpp"
-#include "qtutor/core/problem_reader.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/model/kind.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
 
 using namespace qtutor;
 

@@ -2,11 +2,11 @@
 // hold exactly (no tolerance) wherever the numbers are exact.
 #include <gtest/gtest.h>
 
-#include "qtutor/core/matrix3.hpp"
-#include "qtutor/core/quaternion.hpp"
-#include "qtutor/core/rotation.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/core/solvers/answer.hpp"
+#include "qtutor/core/math/matrix3.hpp"
+#include "qtutor/core/math/quaternion.hpp"
+#include "qtutor/core/math/rotation.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/core/solve/answer.hpp"
 #include "support/random_inputs.hpp"
 
 using namespace qtutor;

@@ -8,7 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "qtutor/core/random.hpp"
+#include "qtutor/core/base/random.hpp"
 
 namespace qtutor {
 namespace {

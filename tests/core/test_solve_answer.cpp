@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "qtutor/core/errors.hpp"
-#include "qtutor/core/exercise_generator.hpp"
-#include "qtutor/core/kind.hpp"
-#include "qtutor/core/solve.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/model/kind.hpp"
+#include "qtutor/core/solve/solve.hpp"
 #include "support/generator_spec_fixture.hpp"
 #include "support/random_inputs.hpp"
 

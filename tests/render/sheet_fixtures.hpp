@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "qtutor/core/exercise_generator.hpp"
-#include "qtutor/core/generator_spec.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/render/content_catalog.hpp"
-#include "qtutor/render/sheet_documents.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/generate/generator_spec.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/render/sheet/sheet_documents.hpp"
 
 // Sheets as `qtutor sheet` makes them: generated from a seed, every exercise
 // solved by the solver `qtutor solve` uses.

@@ -5,10 +5,10 @@
 #include <string>
 #include <string_view>
 
-#include "qtutor/core/exact.hpp"
-#include "qtutor/core/expr.hpp"
-#include "qtutor/core/solution.hpp"
-#include "qtutor/render/phrase_source.hpp"
+#include "qtutor/core/math/exact.hpp"
+#include "qtutor/core/model/expr.hpp"
+#include "qtutor/core/model/solution.hpp"
+#include "qtutor/catalog/phrase_source.hpp"
 
 // Hand-built solutions of chapter examples and the phrases they use, so that
 // the renderer tests do not depend on the solvers or on content/phrases.json.

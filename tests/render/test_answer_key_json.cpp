@@ -12,15 +12,15 @@
 #include <valijson/schema_parser.hpp>
 #include <valijson/validator.hpp>
 
-#include "qtutor/core/exact.hpp"
-#include "qtutor/core/input_parser.hpp"
-#include "qtutor/core/kind.hpp"
-#include "qtutor/core/problem_reader.hpp"
-#include "qtutor/core/random.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/render/answer_key_json.hpp"
-#include "qtutor/render/json_renderer.hpp"
-#include "qtutor/render/prompt_renderer.hpp"
+#include "qtutor/core/math/exact.hpp"
+#include "qtutor/core/input/input_parser.hpp"
+#include "qtutor/core/model/kind.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/base/random.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/render/key/answer_key_json.hpp"
+#include "qtutor/render/solution/json_renderer.hpp"
+#include "qtutor/render/solution/prompt_renderer.hpp"
 #include "render/sheet_fixtures.hpp"
 
 using namespace qtutor;

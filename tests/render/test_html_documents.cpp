@@ -7,13 +7,13 @@
 
 #include <gtest/gtest.h>
 
-#include "qtutor/render/answer_display.hpp"
-#include "qtutor/render/html_renderer.hpp"
-#include "qtutor/render/html_text.hpp"
-#include "qtutor/render/katex_assets.hpp"
-#include "qtutor/render/prompt_renderer.hpp"
-#include "qtutor/render/sheet_documents.hpp"
-#include "qtutor/render/template_set.hpp"
+#include "qtutor/render/print/answer_display.hpp"
+#include "qtutor/render/solution/html_renderer.hpp"
+#include "qtutor/render/text/html_text.hpp"
+#include "qtutor/render/sheet/katex_assets.hpp"
+#include "qtutor/render/solution/prompt_renderer.hpp"
+#include "qtutor/render/sheet/sheet_documents.hpp"
+#include "qtutor/render/sheet/template_set.hpp"
 #include "render/sheet_fixtures.hpp"
 #include "render/solution_fixtures.hpp"
 #include "support/latex_compile.hpp"

@@ -15,10 +15,10 @@
 #include <gtest/gtest.h>
 #include <pugixml.hpp>
 
-#include "qtutor/core/answer_checker.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/render/content_catalog.hpp"
-#include "qtutor/render/moodle_xml.hpp"
+#include "qtutor/core/check/answer_checker.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/render/sheet/moodle_xml.hpp"
 #include "render/sheet_fixtures.hpp"
 
 namespace qtutor {

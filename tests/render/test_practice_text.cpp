@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "qtutor/core/exercise_generator.hpp"
-#include "qtutor/core/practice_session.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/render/content_catalog.hpp"
-#include "qtutor/render/mistake_catalog.hpp"
-#include "qtutor/render/practice_log.hpp"
-#include "qtutor/render/practice_text.hpp"
-#include "qtutor/render/text_renderer.hpp"
-#include "qtutor/render/text_width.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/practice/practice_session.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/catalog/mistake_catalog.hpp"
+#include "qtutor/render/practice/practice_log.hpp"
+#include "qtutor/render/practice/practice_text.hpp"
+#include "qtutor/render/solution/text_renderer.hpp"
+#include "qtutor/render/text/text_width.hpp"
 #include "support/answer_text.hpp"
 
 namespace qtutor {

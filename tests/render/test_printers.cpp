@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include "qtutor/core/exact.hpp"
-#include "qtutor/core/expr.hpp"
-#include "qtutor/core/number.hpp"
-#include "qtutor/core/rational.hpp"
-#include "qtutor/render/expr_printer.hpp"
+#include "qtutor/core/math/exact.hpp"
+#include "qtutor/core/model/expr.hpp"
+#include "qtutor/core/math/number.hpp"
+#include "qtutor/core/math/rational.hpp"
+#include "qtutor/render/print/expr_printer.hpp"
 
 using namespace qtutor;
 

@@ -4,11 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include "qtutor/core/exact.hpp"
-#include "qtutor/core/exercise_generator.hpp"
-#include "qtutor/core/random.hpp"
-#include "qtutor/render/content_catalog.hpp"
-#include "qtutor/render/prompt_renderer.hpp"
+#include "qtutor/core/math/exact.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/base/random.hpp"
+#include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/render/solution/prompt_renderer.hpp"
 
 using namespace qtutor;
 

@@ -8,14 +8,14 @@
 
 #include <gtest/gtest.h>
 
-#include "qtutor/core/angle.hpp"
-#include "qtutor/core/exact.hpp"
-#include "qtutor/core/kind.hpp"
-#include "qtutor/core/problem.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/render/latex_renderer.hpp"
-#include "qtutor/render/phrase_catalog.hpp"
-#include "qtutor/render/solution_renderer.hpp"
+#include "qtutor/core/math/angle.hpp"
+#include "qtutor/core/math/exact.hpp"
+#include "qtutor/core/model/kind.hpp"
+#include "qtutor/core/model/problem.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/render/solution/latex_renderer.hpp"
+#include "qtutor/catalog/phrase_catalog.hpp"
+#include "qtutor/render/solution/solution_renderer.hpp"
 #include "support/required_tool.hpp"
 
 using namespace qtutor;

@@ -11,13 +11,13 @@
 #include <gtest/gtest.h>
 #include <pugixml.hpp>
 
-#include "qtutor/core/problem_reader.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/render/rotation_picture.hpp"
-#include "qtutor/render/sheet_documents.hpp"
-#include "qtutor/render/sheet_pictures.hpp"
-#include "qtutor/render/svg_picture.hpp"
-#include "qtutor/render/tikz_picture.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/render/picture/rotation_picture.hpp"
+#include "qtutor/render/sheet/sheet_documents.hpp"
+#include "qtutor/render/picture/sheet_pictures.hpp"
+#include "qtutor/render/picture/svg_picture.hpp"
+#include "qtutor/render/picture/tikz_picture.hpp"
 #include "render/sheet_fixtures.hpp"
 #include "support/latex_compile.hpp"
 #include "support/required_tool.hpp"

@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include "qtutor/core/errors.hpp"
-#include "qtutor/render/latex_renderer.hpp"
-#include "qtutor/render/markdown_renderer.hpp"
-#include "qtutor/render/prompt_renderer.hpp"
-#include "qtutor/render/sheet_documents.hpp"
-#include "qtutor/render/template_set.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/render/solution/latex_renderer.hpp"
+#include "qtutor/render/solution/markdown_renderer.hpp"
+#include "qtutor/render/solution/prompt_renderer.hpp"
+#include "qtutor/render/sheet/sheet_documents.hpp"
+#include "qtutor/render/sheet/template_set.hpp"
 #include "render/sheet_fixtures.hpp"
 #include "support/latex_compile.hpp"
 #include "support/required_tool.hpp"

@@ -11,9 +11,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "qtutor/core/kind.hpp"
-#include "qtutor/core/problem_reader.hpp"
-#include "qtutor/core/solve.hpp"
+#include "qtutor/core/model/kind.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/solve/solve.hpp"
 #include "support/run_process.hpp"
 #include "support/scratch_folder.hpp"
 

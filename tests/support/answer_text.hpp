@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "qtutor/core/exact.hpp"
-#include "qtutor/core/number.hpp"
-#include "qtutor/core/solution.hpp"
+#include "qtutor/core/math/exact.hpp"
+#include "qtutor/core/math/number.hpp"
+#include "qtutor/core/model/solution.hpp"
 
 // Answers written as text a student could type, for the checker's tests: exact
 // values as sums of r*sqrt(s) terms ("3/4*sqrt(2) - 1/2"), approximate ones (or

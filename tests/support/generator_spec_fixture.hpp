@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "qtutor/core/generator_spec.hpp"
+#include "qtutor/core/generate/generator_spec.hpp"
 
 namespace qtutor::testing {
 

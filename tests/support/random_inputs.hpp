@@ -3,10 +3,10 @@
 #include <cstdint>
 #include <random>
 
-#include "qtutor/core/angle.hpp"
-#include "qtutor/core/exact.hpp"
-#include "qtutor/core/quaternion.hpp"
-#include "qtutor/core/vec3.hpp"
+#include "qtutor/core/math/angle.hpp"
+#include "qtutor/core/math/exact.hpp"
+#include "qtutor/core/math/quaternion.hpp"
+#include "qtutor/core/math/vec3.hpp"
 
 namespace qtutor::testing {
 

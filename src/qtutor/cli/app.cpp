@@ -11,7 +11,7 @@
 #include "qtutor/cli/practice_command.hpp"
 #include "qtutor/cli/sheet_command.hpp"
 #include "qtutor/cli/solve_command.hpp"
-#include "qtutor/core/errors.hpp"
+#include "qtutor/core/base/errors.hpp"
 
 namespace qtutor::cli {
 

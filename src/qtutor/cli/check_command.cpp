@@ -6,10 +6,10 @@
 #include <fmt/format.h>
 
 #include "qtutor/cli/error_report.hpp"
-#include "qtutor/core/answer_checker.hpp"
-#include "qtutor/core/errors.hpp"
-#include "qtutor/render/answer_key_reader.hpp"
-#include "qtutor/render/check_report.hpp"
+#include "qtutor/core/check/answer_checker.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/render/key/answer_key_reader.hpp"
+#include "qtutor/render/report/check_report.hpp"
 
 namespace qtutor::cli {
 

@@ -16,7 +16,7 @@
 #include <libfccp/csv.h>
 #pragma GCC diagnostic pop
 
-#include "qtutor/core/errors.hpp"
+#include "qtutor/core/base/errors.hpp"
 
 namespace qtutor::cli {
 

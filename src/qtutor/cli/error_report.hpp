@@ -3,7 +3,7 @@
 #include <ostream>
 #include <string_view>
 
-#include "qtutor/core/errors.hpp"
+#include "qtutor/core/base/errors.hpp"
 
 namespace qtutor::cli {
 

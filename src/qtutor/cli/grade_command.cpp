@@ -14,11 +14,11 @@
 
 #include "qtutor/cli/csv_rows.hpp"
 #include "qtutor/cli/output_files.hpp"
-#include "qtutor/core/answer_checker.hpp"
-#include "qtutor/core/errors.hpp"
-#include "qtutor/render/answer_key_reader.hpp"
-#include "qtutor/render/grade_book.hpp"
-#include "qtutor/render/grade_report.hpp"
+#include "qtutor/core/check/answer_checker.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/render/key/answer_key_reader.hpp"
+#include "qtutor/render/report/grade_book.hpp"
+#include "qtutor/render/report/grade_report.hpp"
 
 namespace qtutor::cli {
 

@@ -10,7 +10,7 @@
 #include <histedit.h>
 #include <unistd.h>
 
-#include "qtutor/core/errors.hpp"
+#include "qtutor/core/base/errors.hpp"
 
 namespace qtutor::cli {
 

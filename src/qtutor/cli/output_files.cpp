@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "qtutor/core/errors.hpp"
+#include "qtutor/core/base/errors.hpp"
 
 namespace qtutor::cli {
 

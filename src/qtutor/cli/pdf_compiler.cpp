@@ -14,7 +14,7 @@
 
 #include <fmt/format.h>
 
-#include "qtutor/core/errors.hpp"
+#include "qtutor/core/base/errors.hpp"
 
 extern char** environ;
 

@@ -11,12 +11,12 @@
 
 #include "qtutor/cli/line_reader.hpp"
 #include "qtutor/cli/output_files.hpp"
-#include "qtutor/core/errors.hpp"
-#include "qtutor/core/exercise_generator.hpp"
-#include "qtutor/core/practice_session.hpp"
-#include "qtutor/render/content_catalog.hpp"
-#include "qtutor/render/practice_log.hpp"
-#include "qtutor/render/practice_text.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/practice/practice_session.hpp"
+#include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/render/practice/practice_log.hpp"
+#include "qtutor/render/practice/practice_text.hpp"
 
 namespace qtutor::cli {
 

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "qtutor/cli/csv_rows.hpp"
-#include "qtutor/core/errors.hpp"
+#include "qtutor/core/base/errors.hpp"
 
 namespace qtutor::cli {
 

@@ -5,11 +5,11 @@
 
 #include <fmt/format.h>
 
-#include "qtutor/core/errors.hpp"
-#include "qtutor/core/kind.hpp"
-#include "qtutor/core/problem_reader.hpp"
-#include "qtutor/core/solve.hpp"
-#include "qtutor/render/solution_renderer.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/model/kind.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/render/solution/solution_renderer.hpp"
 
 namespace qtutor::cli {
 

@@ -1,61 +1,73 @@
-# core: exact numbers, types, expression tree, solvers, input reading. Standard library only.
-set(QTUTOR_CORE_NUMBER_SOURCES
-  angle.cpp
-  exact.cpp
-  expr.cpp
-  kind.cpp
-  matrix3.cpp
-  number.cpp
-  quaternion.cpp
-  rational.cpp
-  rotation.cpp
-  trig.cpp
-  vec3.cpp
+# core: exact numbers, types, expression tree, solvers, input reading, generators,
+# checking and practice. Standard library only. One list per folder (doc/ARCHITECTURE.md).
+set(QTUTOR_CORE_BASE_SOURCES
+  base/random.cpp
 )
 
-set(QTUTOR_CORE_SOLVER_SOURCES
-  solve.cpp
-  solvers/angle_between.cpp
-  solvers/answer.cpp
-  solvers/conjugate.cpp
-  solvers/dot.cpp
-  solvers/exponential.cpp
-  solvers/inverse.cpp
-  solvers/linear_combination.cpp
-  solvers/literals.cpp
-  solvers/norm.cpp
-  solvers/parts.cpp
-  solvers/product.cpp
-  solvers/rotate_vector.cpp
-  solvers/rotation_matrix.cpp
-  solvers/rotation_quaternion.cpp
+set(QTUTOR_CORE_MATH_SOURCES
+  math/angle.cpp
+  math/exact.cpp
+  math/matrix3.cpp
+  math/number.cpp
+  math/quaternion.cpp
+  math/rational.cpp
+  math/rotation.cpp
+  math/trig.cpp
+  math/vec3.cpp
+)
+
+set(QTUTOR_CORE_MODEL_SOURCES
+  model/expr.cpp
+  model/kind.cpp
+)
+
+set(QTUTOR_CORE_SOLVE_SOURCES
+  solve/solve.cpp
+  solve/angle_between.cpp
+  solve/answer.cpp
+  solve/conjugate.cpp
+  solve/dot.cpp
+  solve/exponential.cpp
+  solve/inverse.cpp
+  solve/linear_combination.cpp
+  solve/literals.cpp
+  solve/norm.cpp
+  solve/parts.cpp
+  solve/product.cpp
+  solve/rotate_vector.cpp
+  solve/rotation_matrix.cpp
+  solve/rotation_quaternion.cpp
 )
 
 set(QTUTOR_CORE_INPUT_SOURCES
-  input_lexer.cpp
-  input_parser.cpp
-  problem_reader.cpp
+  input/answer_reader.cpp
+  input/input_lexer.cpp
+  input/input_parser.cpp
+  input/problem_reader.cpp
 )
 
-set(QTUTOR_CORE_GENERATOR_SOURCES
-  exercise_generator.cpp
-  generator_spec.cpp
-  random.cpp
-  generators/algebra_generators.cpp
-  generators/answer_check.cpp
-  generators/draw_context.cpp
-  generators/rotation_generators.cpp
-  generators/section_selection.cpp
+set(QTUTOR_CORE_GENERATE_SOURCES
+  generate/exercise_generator.cpp
+  generate/generator_spec.cpp
+  generate/algebra_generators.cpp
+  generate/answer_check.cpp
+  generate/draw_context.cpp
+  generate/rotation_generators.cpp
+  generate/section_selection.cpp
 )
 
-set(QTUTOR_CORE_CHECKING_SOURCES
-  answer_checker.cpp
-  answer_reader.cpp
-  mistakes.cpp
-  practice_session.cpp
+set(QTUTOR_CORE_CHECK_SOURCES
+  check/answer_checker.cpp
+  check/mistakes.cpp
 )
 
-add_library(qtutor_core STATIC ${QTUTOR_CORE_NUMBER_SOURCES} ${QTUTOR_CORE_SOLVER_SOURCES} ${QTUTOR_CORE_INPUT_SOURCES} ${QTUTOR_CORE_GENERATOR_SOURCES} ${QTUTOR_CORE_CHECKING_SOURCES})
+set(QTUTOR_CORE_PRACTICE_SOURCES
+  practice/practice_session.cpp
+)
+
+add_library(qtutor_core STATIC ${QTUTOR_CORE_BASE_SOURCES} ${QTUTOR_CORE_MATH_SOURCES} ${QTUTOR_CORE_MODEL_SOURCES}
+            ${QTUTOR_CORE_SOLVE_SOURCES} ${QTUTOR_CORE_INPUT_SOURCES} ${QTUTOR_CORE_GENERATE_SOURCES}
+            ${QTUTOR_CORE_CHECK_SOURCES} ${QTUTOR_CORE_PRACTICE_SOURCES})
 target_include_directories(qtutor_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_compile_features(qtutor_core PUBLIC cxx_std_20)
 target_link_libraries(qtutor_core PRIVATE qtutor_warnings)

@@ -1,44 +1,63 @@
-# render: printers of the expression tree and document renderers. Adds fmt, nlohmann-json and kainjow mustache.
-set(QTUTOR_RENDER_SOURCES
-  phrase_catalog.cpp
-  file_name.cpp
-  content_catalog.cpp
-  expr_printer.cpp
-  latex_printer.cpp
-  latex_text.cpp
-  linear_printer.cpp
-  number_layout.cpp
-  print_support.cpp
-  answer_display.cpp
-  json_renderer.cpp
-  latex_renderer.cpp
-  markdown_renderer.cpp
-  html_text.cpp
-  html_renderer.cpp
-  katex_assets.cpp
-  phrase_source.cpp
-  text_renderer.cpp
-  text_width.cpp
-  prompt_renderer.cpp
-  template_set.cpp
-  sheet_documents.cpp
-  rotation_picture.cpp
-  svg_picture.cpp
-  tikz_picture.cpp
-  sheet_pictures.cpp
-  answer_key_json.cpp
-  moodle_xml.cpp
-  answer_key_reader.cpp
-  mistake_catalog.cpp
-  check_report.cpp
-  csv_text.cpp
-  grade_book.cpp
-  grade_report.cpp
-  practice_text.cpp
-  practice_log.cpp
+# render: printers of the expression tree and document renderers. Adds fmt and kainjow mustache.
+set(QTUTOR_RENDER_TEXT_SOURCES
+  text/csv_text.cpp
+  text/file_name.cpp
+  text/html_text.cpp
+  text/latex_text.cpp
+  text/text_width.cpp
 )
 
-add_library(qtutor_render STATIC ${QTUTOR_RENDER_SOURCES})
-target_link_libraries(qtutor_render PUBLIC qtutor_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE qtutor_content qtutor_templates qtutor_katex KainjowMustache::KainjowMustache qtutor_warnings)
+set(QTUTOR_RENDER_PRINT_SOURCES
+  print/answer_display.cpp
+  print/expr_printer.cpp
+  print/latex_printer.cpp
+  print/linear_printer.cpp
+  print/number_layout.cpp
+  print/print_support.cpp
+)
+
+set(QTUTOR_RENDER_SOLUTION_SOURCES
+  solution/html_renderer.cpp
+  solution/json_renderer.cpp
+  solution/latex_renderer.cpp
+  solution/markdown_renderer.cpp
+  solution/prompt_renderer.cpp
+  solution/text_renderer.cpp
+)
+
+set(QTUTOR_RENDER_PICTURE_SOURCES
+  picture/rotation_picture.cpp
+  picture/sheet_pictures.cpp
+  picture/svg_picture.cpp
+  picture/tikz_picture.cpp
+)
+
+set(QTUTOR_RENDER_SHEET_SOURCES
+  sheet/katex_assets.cpp
+  sheet/moodle_xml.cpp
+  sheet/sheet_documents.cpp
+  sheet/template_set.cpp
+)
+
+set(QTUTOR_RENDER_KEY_SOURCES
+  key/answer_key_json.cpp
+  key/answer_key_reader.cpp
+)
+
+set(QTUTOR_RENDER_REPORT_SOURCES
+  report/check_report.cpp
+  report/grade_book.cpp
+  report/grade_report.cpp
+)
+
+set(QTUTOR_RENDER_PRACTICE_SOURCES
+  practice/practice_log.cpp
+  practice/practice_text.cpp
+)
+
+add_library(qtutor_render STATIC ${QTUTOR_RENDER_TEXT_SOURCES} ${QTUTOR_RENDER_PRINT_SOURCES} ${QTUTOR_RENDER_SOLUTION_SOURCES}
+            ${QTUTOR_RENDER_PICTURE_SOURCES} ${QTUTOR_RENDER_SHEET_SOURCES} ${QTUTOR_RENDER_KEY_SOURCES}
+            ${QTUTOR_RENDER_REPORT_SOURCES} ${QTUTOR_RENDER_PRACTICE_SOURCES})
+target_link_libraries(qtutor_render PUBLIC qtutor_catalog qtutor_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE qtutor_templates qtutor_katex KainjowMustache::KainjowMustache qtutor_warnings)
 # The answer key names the program that wrote it.
 target_compile_definitions(qtutor_render PRIVATE "QTUTOR_VERSION=\"${PROJECT_VERSION}\"")

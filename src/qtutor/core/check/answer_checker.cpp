@@ -1,0 +1,292 @@
+#include "qtutor/core/check/answer_checker.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cfloat>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <variant>
+
+#include "qtutor/core/input/answer_reader.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/check/mistakes.hpp"
+
+namespace qtutor {
+
+namespace {
+
+constexpr std::array<std::string_view, 4> notes{{
+    "negated_rotation",
+    "negated_rotation_refused",
+    "given_in_radians",
+    "too_few_significant_figures",
+}};
+
+
+std::string component_name(AnswerShape shape, std::size_t i) {
+    static constexpr std::array<std::string_view, 4> wxyz{{"w", "x", "y", "z"}};
+    switch (shape) {
+    case AnswerShape::Scalar: return "value";
+    case AnswerShape::Angle: return "angle";
+    case AnswerShape::Quaternion: return std::string(wxyz.at(i));
+    case AnswerShape::Vector: return std::string(wxyz.at(i + 1));
+    case AnswerShape::Matrix: return "R[" + std::to_string(i / 3 + 1) + "][" + std::to_string(i % 3 + 1) + "]";
+    case AnswerShape::Parts: return i == 0 ? "real part" : "vector part " + std::string(wxyz.at(i));
+    }
+    return "value";
+}
+
+double weight(AnswerShape shape, std::size_t i) {
+    if (shape == AnswerShape::Parts) return i == 0 ? 0.5 : 1.0 / 6.0;
+    return 1.0 / static_cast<double>(answer_value_count(shape));
+}
+
+// How one written value compares with one target value.
+struct Comparison {
+    bool equal = false;
+    bool too_few_figures = false; // right at the digits written, but fewer than required
+};
+
+// |a − b| ≤ limit, in doubles, with room for the rounding of both.
+bool close(double a, double b, double limit) {
+    const double slack = 8 * DBL_EPSILON * std::max({1.0, std::fabs(a), std::fabs(b)});
+    return std::fabs(a - b) <= limit * (1 + 1e-9) + slack;
+}
+
+// 10^n as an exact rational, for |n| ≤ 18 (else nothing: too large for int64).
+std::optional<Rational> power_of_ten(int n) {
+    if (n < -18 || n > 18) return std::nullopt;
+    std::int64_t p = 1;
+    for (int i = 0; i < (n < 0 ? -n : n); ++i) p *= 10;
+    return n < 0 ? Rational(1, p) : Rational(p);
+}
+
+// |value − target| ≤ half a unit in the decimal place `place` (the unit is 10^place),
+// exactly when both are exact and the unit fits, in doubles otherwise. `radians`:
+// the values are degrees, the unit is in radians.
+bool within_half_unit(const Number& value, const Number& target, int place, bool radians) {
+    const double half = 0.5 * std::pow(10.0, place);
+    if (radians) return close(value.to_double(), target.to_double(), half * 180.0 / std::numbers::pi);
+    if (value.is_exact() && target.is_exact()) {
+        if (const auto unit = power_of_ten(place)) {
+            try {
+                return (value.exact() - target.exact()).abs() <= Exact(*unit * Rational(1, 2));
+            } catch (const Error&) {
+                // too large for exact arithmetic: decide in doubles below
+            }
+        }
+    }
+    return close(value.to_double(), target.to_double(), half);
+}
+
+// The decimal exponent of the leading digit of a nonzero target: n with 10^n ≤ |t| < 10^(n+1),
+// from doubles, then made exact for exact targets (a double near a power of ten can be off by one).
+int leading_exponent(const Number& target) {
+    int n = static_cast<int>(std::floor(std::log10(std::fabs(target.to_double()))));
+    if (!target.is_exact()) return n;
+    try {
+        const Exact magnitude = target.exact().abs();
+        for (int guard = 0; guard < 2; ++guard) {
+            const auto low = power_of_ten(n);
+            const auto high = power_of_ten(n + 1);
+            if (!low || !high) break;
+            if (magnitude < Exact(*low)) --n;
+            else if (magnitude >= Exact(*high)) ++n;
+            else break;
+        }
+    } catch (const Error&) {
+        // too large to compare exactly: keep the estimate from doubles
+    }
+    return n;
+}
+
+// Whether a literal is within half a unit of the target's figures-th significant figure
+// (in radians when the literal's digits are radians). A zero target has no significant
+// figures: only an exactly equal value matches it (rule 1).
+bool rounds_to_target(const Number& value, const Number& target, int figures, bool radians) {
+    const double t = radians ? target.to_double() * std::numbers::pi / 180.0 : target.to_double();
+    if (t == 0 || !std::isfinite(t)) return false;
+    const int leading = radians ? static_cast<int>(std::floor(std::log10(std::fabs(t)))) : leading_exponent(target);
+    return within_half_unit(value, target, leading - figures + 1, radians);
+}
+
+Comparison compare(const StudentAnswer& s, std::size_t i, const Number& value, const Number& target,
+                   const CheckPolicy& policy) {
+    if (value == target) return {true, false};
+    if (policy.absolute_tolerance > 0 && close(value.to_double(), target.to_double(), policy.absolute_tolerance)) {
+        return {true, false};
+    }
+    if (!s.literal[i]) return {false, false};
+    if (s.significant_figures[i] >= policy.significant_figures) {
+        return {rounds_to_target(value, target, policy.significant_figures, s.radians), false};
+    }
+    // Too few figures: worth a note when the literal is the target rounded at its own last digit.
+    return {false, within_half_unit(value, target, -s.decimal_places[i], s.radians)};
+}
+
+// Each value of the answer (negated first if asked) against the targets.
+std::vector<Comparison> compare_all(const StudentAnswer& s, const std::vector<Number>& targets, const CheckPolicy& policy,
+                                    bool negate) {
+    std::vector<Comparison> result;
+    for (std::size_t i = 0; i < s.values.size() && i < targets.size(); ++i) {
+        result.push_back(compare(s, i, negate ? -s.values[i] : s.values[i], targets[i], policy));
+    }
+    result.resize(s.values.size());
+    return result;
+}
+
+bool all_equal(const std::vector<Comparison>& c, std::size_t expected_size) {
+    return c.size() == expected_size && std::all_of(c.begin(), c.end(), [](const Comparison& x) { return x.equal; });
+}
+
+bool is_rotation_kind(Kind kind) { return kind == Kind::Rotation || kind == Kind::Exp; }
+
+CheckResult invalid(const InvalidAnswer& a) {
+    CheckResult r;
+    r.verdict = Verdict::Invalid;
+    r.message = a.message;
+    r.position = a.position;
+    return r;
+}
+
+std::vector<ComponentResult> components_of(AnswerShape shape, const std::vector<Comparison>& c) {
+    std::vector<ComponentResult> result;
+    for (std::size_t i = 0; i < c.size(); ++i) result.push_back({component_name(shape, i), c[i].equal});
+    return result;
+}
+
+void add_note(CheckResult& r, std::string_view note) {
+    if (std::find(r.notes.begin(), r.notes.end(), note) == r.notes.end()) r.notes.emplace_back(note);
+}
+
+} // namespace
+
+CheckPolicy default_check_policy(Kind kind) {
+    CheckPolicy policy;
+    policy.accept_negated = is_rotation_kind(kind);
+    return policy;
+}
+
+std::span<const std::string_view> all_note_keys() { return notes; }
+
+double decimal_tolerance(const Number& expected, const CheckPolicy& policy) {
+    const double e = expected.to_double();
+    double half_unit = 0;
+    if (e != 0 && std::isfinite(e)) {
+        half_unit = 0.5 * std::pow(10.0, leading_exponent(expected) - policy.significant_figures + 1);
+    }
+    return std::max(half_unit, policy.absolute_tolerance);
+}
+
+namespace {
+
+// check_answer's work; `solved` is solve(problem).answer when the caller has it
+// (the mistakes are then computed without solving the problem again).
+CheckResult check_answer_with(const Problem& problem, const Answer& expected, std::string_view student_text,
+                              const CheckPolicy& policy, const Answer* solved) {
+    const AnswerShape shape = expected.shape;
+    if (expected.values.size() != answer_value_count(shape)) {
+        throw std::invalid_argument("check_answer: the expected answer has " + std::to_string(expected.values.size()) +
+                                    " values, not the " + std::to_string(answer_value_count(shape)) + " of its shape");
+    }
+    // The mistakes are computed only when needed (most answers read in the expected
+    // shape and are right), which is what makes grading fast.
+    std::optional<std::vector<Mistake>> mistakes_made;
+    auto mistakes = [&]() -> const std::vector<Mistake>& {
+        if (!mistakes_made) {
+            mistakes_made.emplace();
+            try {
+                *mistakes_made = solved ? common_mistakes(problem, *solved) : common_mistakes(problem);
+            } catch (const Error&) {
+                // a problem the solver cannot do has no mistakes to name; the answer is still checked
+            }
+        }
+        return *mistakes_made;
+    };
+
+    // The expected shape first, as read_answer(text, shape, also) does; the shapes
+    // of the mistakes only when the answer does not read in it.
+    ReadAnswer read = read_answer(student_text, shape);
+    if (std::holds_alternative<InvalidAnswer>(read)) {
+        std::vector<AnswerShape> other_shapes;
+        for (const auto& m : mistakes()) {
+            if (m.shape != shape && std::find(other_shapes.begin(), other_shapes.end(), m.shape) == other_shapes.end()) {
+                other_shapes.push_back(m.shape);
+            }
+        }
+        if (!other_shapes.empty()) read = read_answer(student_text, shape, other_shapes);
+    }
+    if (const auto* bad = std::get_if<InvalidAnswer>(&read)) return invalid(*bad);
+    const StudentAnswer& s = std::get<StudentAnswer>(read);
+    const bool negation_allowed = policy.accept_negated && shape == AnswerShape::Quaternion;
+
+    CheckResult result;
+    result.read = s;
+    if (s.radians) add_note(result, "given_in_radians");
+    if (s.shape != shape) {
+        // Read only because a mistake has this shape: name it, or refuse the shape.
+        for (const auto& m : mistakes()) {
+            if (m.shape == s.shape && all_equal(compare_all(s, m.values, policy, false), m.values.size())) {
+                result.verdict = Verdict::Incorrect;
+                result.mistake = m.key;
+                for (std::size_t i = 0; i < answer_value_count(shape); ++i) result.components.push_back({component_name(shape, i), false});
+                return result;
+            }
+        }
+        return invalid(std::get<InvalidAnswer>(read_answer(student_text, shape)));
+    }
+
+    const std::vector<Comparison> direct = compare_all(s, expected.values, policy, false);
+    if (all_equal(direct, expected.values.size())) {
+        result.verdict = Verdict::Correct;
+        result.score = 1.0;
+        result.components = components_of(shape, direct);
+        return result;
+    }
+    if (shape == AnswerShape::Quaternion && all_equal(compare_all(s, expected.values, policy, true), expected.values.size())) {
+        if (negation_allowed) {
+            result.verdict = Verdict::Correct;
+            result.score = 1.0;
+            result.components = components_of(shape, compare_all(s, expected.values, policy, true));
+            add_note(result, "negated_rotation");
+            return result;
+        }
+        if (is_rotation_kind(problem.kind)) add_note(result, "negated_rotation_refused");
+    }
+
+    result.components = components_of(shape, direct);
+    bool any_right = false;
+    for (std::size_t i = 0; i < direct.size(); ++i) {
+        if (direct[i].equal) {
+            any_right = true;
+            result.score += weight(shape, i);
+        } else if (direct[i].too_few_figures) {
+            add_note(result, "too_few_significant_figures");
+        }
+    }
+    result.verdict = any_right ? Verdict::PartiallyCorrect : Verdict::Incorrect;
+    for (const auto& m : mistakes()) {
+        if (m.shape != shape) continue;
+        if (all_equal(compare_all(s, m.values, policy, false), m.values.size()) ||
+            (negation_allowed && all_equal(compare_all(s, m.values, policy, true), m.values.size()))) {
+            result.mistake = m.key;
+            break;
+        }
+    }
+    return result;
+}
+
+} // namespace
+
+CheckResult check_answer(const Problem& problem, const Answer& expected, std::string_view student_text,
+                         const CheckPolicy& policy) {
+    return check_answer_with(problem, expected, student_text, policy, nullptr);
+}
+
+CheckResult check_answer(const Solution& solution, std::string_view student_text, const CheckPolicy& policy) {
+    return check_answer_with(solution.problem, solution.answer, student_text, policy, &solution.answer);
+}
+
+} // namespace qtutor

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "qtutor/core/model/exercise.hpp"
+#include "qtutor/core/generate/generator_spec.hpp"
+#include "qtutor/core/model/problem.hpp"
+#include "qtutor/core/base/random.hpp"
+
+namespace qtutor {
+
+// Draws one non-degenerate problem of the kind from the difficulty's ranges:
+// nonzero N(q) where it is divided by, nonzero axes, two non-parallel quaternions
+// for an angle, and so on. `form` chooses rotate's operands (q or axis + angle);
+// other kinds take only Standard (std::invalid_argument otherwise). Throws
+// qtutor::Error when the ranges cannot give such a problem (bad content).
+Problem draw_problem(Kind kind, Difficulty difficulty, const GeneratorSpec& spec, SplitMix64& rng,
+                     OperandForm form = OperandForm::Standard);
+
+// A text that is equal for two problems exactly when they are the same exercise
+// (same kind and operands, exact values compared exactly).
+std::string canonical_key(const Problem& problem);
+
+// The exercises of a sheet: for each section selector in the given order,
+// count_per_section exercises cycling through its kinds, each with a prompt
+// wording drawn from the seed. Each section draws from its own stream,
+// SplitMix64(derive_seed(seed, slug)), so a section's exercises do not depend on
+// which other sections are on the sheet. No problem appears twice. Throws
+// qtutor::Error for an unknown or repeated section, a count below 1, or a
+// section whose range has too few different exercises for the count.
+std::vector<Exercise> generate_exercises(const std::vector<std::string>& section_slugs, int count_per_section,
+                                         Difficulty difficulty, const GeneratorSpec& spec, std::uint64_t seed);
+
+// A section and the kinds of it a sheet draws (all of them unless restricted).
+struct SectionSelection {
+    std::string slug;
+    std::vector<Kind> kinds;
+};
+
+// Reads a section selector as resolve_sections writes it: "norm" (the whole
+// section) or "norm:length" / "sums:add+combine" (only those kinds). Throws
+// qtutor::Error naming an unknown section or a kind the section does not have.
+SectionSelection parse_section_selector(std::string_view selector, const GeneratorSpec& spec);
+
+// Turns what a user typed after --sections into section selectors for
+// generate_exercises: section slugs ("product"), chapter numbers ("5.c"; "5" for
+// 5.a–5.c), kind names ("length": its section, restricted to that kind),
+// selectors ("norm:length") and "all". Keeps the order of first mention and
+// merges what names the same section. Throws qtutor::Error for an unknown name
+// (listing the valid ones) or an empty list.
+std::vector<std::string> resolve_sections(const std::vector<std::string>& names, const GeneratorSpec& spec);
+
+} // namespace qtutor

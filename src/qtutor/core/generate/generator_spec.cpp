@@ -1,0 +1,44 @@
+#include "qtutor/core/generate/generator_spec.hpp"
+
+#include <stdexcept>
+
+namespace qtutor {
+
+std::string_view difficulty_name(Difficulty difficulty) {
+    switch (difficulty) {
+        case Difficulty::Easy: return "easy";
+        case Difficulty::Medium: return "medium";
+        case Difficulty::Hard: return "hard";
+    }
+    throw std::logic_error("difficulty_name: unknown difficulty");
+}
+
+std::optional<Difficulty> difficulty_from_name(std::string_view name) {
+    for (const Difficulty difficulty : all_difficulties) {
+        if (difficulty_name(difficulty) == name) return difficulty;
+    }
+    return std::nullopt;
+}
+
+const KindSpec* SectionSpec::find_kind(Kind kind) const {
+    for (const auto& entry : kinds) {
+        if (entry.kind == kind) return &entry;
+    }
+    return nullptr;
+}
+
+const SectionSpec* GeneratorSpec::find_section(std::string_view slug) const {
+    for (const auto& section : sections) {
+        if (section.slug == slug) return &section;
+    }
+    return nullptr;
+}
+
+const SectionSpec* GeneratorSpec::section_of(Kind kind) const {
+    for (const auto& section : sections) {
+        if (section.find_kind(kind) != nullptr) return &section;
+    }
+    return nullptr;
+}
+
+} // namespace qtutor

@@ -1,0 +1,158 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "qtutor/core/model/kind.hpp"
+
+namespace qtutor {
+
+// How hard the exercises of a sheet are: easy = small integers and clean results,
+// medium = larger integers and exact rotations, hard = fractions, roots and general angles.
+enum class Difficulty { Easy, Medium, Hard };
+
+// Every difficulty, easiest first.
+inline constexpr std::array<Difficulty, 3> all_difficulties{Difficulty::Easy, Difficulty::Medium, Difficulty::Hard};
+
+// "easy", "medium" or "hard".
+std::string_view difficulty_name(Difficulty difficulty);
+// The difficulty named `name` (as difficulty_name writes it), or nothing.
+std::optional<Difficulty> difficulty_from_name(std::string_view name);
+
+// Which operands a prompt wording names. Only rotate has a choice: Standard is
+// "Q VECTOR" ({q} {v}), AxisAngle is "AXIS ANGLE VECTOR" ({axis} {angle} {v}).
+enum class OperandForm { Standard, AxisAngle };
+
+// One exercise kind of a section and the operand form of each of its prompt
+// wordings (the wordings themselves are text for the render layer).
+struct KindSpec {
+    Kind kind = Kind::Parts;
+    std::vector<OperandForm> prompt_forms{};
+
+    // How many prompt wordings the kind has.
+    int prompt_count() const { return static_cast<int>(prompt_forms.size()); }
+    friend bool operator==(const KindSpec&, const KindSpec&) = default;
+};
+
+// The rule of a section as the chapter states it (slips corrected), written
+// for each output: Unicode text, LaTeX (math mode where needed) and plain ASCII.
+struct RuleText {
+    std::string text;
+    std::string latex;
+    std::string ascii;
+
+    friend bool operator==(const RuleText&, const RuleText&) = default;
+};
+
+// One section of the chapter as qtutor teaches it.
+struct SectionSpec {
+    std::string slug;    // "product"
+    std::string chapter; // the chapter's numbering: "5.c"
+    std::string title;
+    RuleText rule;
+    std::vector<KindSpec> kinds{}; // in the order exercises cycle through them
+
+    // The kind's entry, or nullptr when the section does not have it.
+    const KindSpec* find_kind(Kind kind) const;
+    friend bool operator==(const SectionSpec&, const SectionSpec&) = default;
+};
+
+// Components of drawn quaternions and vectors: integers in [−max, max]; with
+// fraction_percent % chance a fraction p/d (d from fraction_denominators, p not a
+// multiple of d, |p| ≤ fraction_numerator_max); else with root_percent % chance
+// c·√s (s from root_radicands, 0 < |c| ≤ root_coefficient_max).
+struct ComponentRange {
+    std::int64_t max = 3;
+    int min_nonzero = 2;         // nonzero components of a quaternion, at least
+    int vector_min_nonzero = 1;  // nonzero components of a vector, at least
+    std::vector<std::int64_t> fraction_denominators{};
+    std::int64_t fraction_numerator_max = 0;
+    int fraction_percent = 0;
+    std::vector<std::int64_t> root_radicands{};
+    std::int64_t root_coefficient_max = 0;
+    int root_percent = 0;
+
+    friend bool operator==(const ComponentRange&, const ComponentRange&) = default;
+};
+
+// Rotation axes: one of `list` (with permute: any permutation and signs of its
+// components, which keeps the length) or, when the list is empty, any nonzero
+// integer axis with components in [−max, max].
+struct AxisRange {
+    std::vector<std::array<std::int64_t, 3>> list{};
+    bool permute = false;
+    std::int64_t max = 0;
+
+    friend bool operator==(const AxisRange&, const AxisRange&) = default;
+};
+
+// Rotation angles in degrees: one of `degrees`, or when that is empty a multiple
+// of general_step in [general_min, general_max]; with avoid_exact, never one whose
+// cosine (of the half angle, where the kind halves it) has an exact form.
+struct AngleRange {
+    std::vector<std::int64_t> degrees{};
+    std::int64_t general_min = 0;
+    std::int64_t general_max = 0;
+    std::int64_t general_step = 1;
+    bool avoid_exact = false;
+
+    friend bool operator==(const AngleRange&, const AngleRange&) = default;
+};
+
+// Unit quaternions (matrix, rotate by q, unit inputs of angle): rotation_percent %
+// are rotation_quaternion(axis, angle) from `axes` and `angles` (when that has an
+// exact form), the others an integer quaternion with components in
+// [−normalized_max, normalized_max] divided by its length.
+struct UnitQuaternionRange {
+    int rotation_percent = 100;
+    std::int64_t normalized_max = 2;
+    bool normalized_perfect_square = false; // N of that integer quaternion a perfect square
+
+    friend bool operator==(const UnitQuaternionRange&, const UnitQuaternionRange&) = default;
+};
+
+// The two quaternions of an `angle` exercise: unit ones (exact, drawn as
+// unit_quaternions says) or any nonzero ones (the solver normalizes them);
+// with special_result, only pairs whose angle is a multiple of 15°.
+struct AngleInputRange {
+    bool unit_inputs = true;
+    bool special_result = false;
+
+    friend bool operator==(const AngleInputRange&, const AngleInputRange&) = default;
+};
+
+// Everything the generators draw from at one difficulty.
+struct DifficultyRange {
+    std::string description{}; // one line for a sheet's header or --help
+    ComponentRange components;
+    std::int64_t scalar_max = 3;           // combine: a, b nonzero in [−scalar_max, scalar_max], not both 1
+    std::vector<Kind> perfect_square_norm{}; // kinds whose q must have N(q) a perfect square
+    AxisRange axes;
+    AngleRange angles;           // rotation, exp, rotate and unit rotation quaternions (halved)
+    AngleRange rodrigues_angles; // rodrigues (used whole: sin θ, cos θ)
+    UnitQuaternionRange unit_quaternions;
+    AngleInputRange angle_inputs;
+
+    friend bool operator==(const DifficultyRange&, const DifficultyRange&) = default;
+};
+
+// What content/sections.json says, as plain data: the sections in chapter order
+// and the parameter ranges of each difficulty.
+struct GeneratorSpec {
+    std::vector<SectionSpec> sections{};
+    std::array<DifficultyRange, 3> difficulties; // indexed by Difficulty
+
+    // The ranges of one difficulty.
+    const DifficultyRange& range(Difficulty difficulty) const { return difficulties[static_cast<std::size_t>(difficulty)]; }
+    // The section with this slug, or nullptr.
+    const SectionSpec* find_section(std::string_view slug) const;
+    // The section that has this kind, or nullptr.
+    const SectionSpec* section_of(Kind kind) const;
+    friend bool operator==(const GeneratorSpec&, const GeneratorSpec&) = default;
+};
+
+} // namespace qtutor

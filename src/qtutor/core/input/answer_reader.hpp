@@ -1,0 +1,66 @@
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "qtutor/core/math/number.hpp"
+#include "qtutor/core/model/solution.hpp"
+
+namespace qtutor {
+
+// An answer as a student wrote it, read into the layout AnswerShape documents
+// (angles in degrees). Per value: whether it was one number literal (12, -0.707,
+// 65.90; not √2/2 or 1/3), with a decimal point, its significant figures and
+// decimal places (the checker's tolerance comes from these).
+struct StudentAnswer {
+    AnswerShape shape = AnswerShape::Scalar;
+    std::vector<Number> values;
+    std::vector<bool> literal;             // written as a single number literal, integer or decimal
+    std::vector<bool> decimal;             // that literal has a decimal point
+    std::vector<int> significant_figures;  // of the literal (120 and 1.20 have 3; 0.00 has none); 0 otherwise
+    std::vector<int> decimal_places;       // of the literal: its last digit is 10^-decimal_places
+    // An angle written in radians (1.15 rad, π/2): values hold degrees, and a
+    // literal's digits are digits of radians.
+    bool radians = false;
+};
+
+// What cannot be read as an answer: a message saying what was expected and the
+// byte position in the text where reading stopped.
+struct InvalidAnswer {
+    std::string message;
+    std::size_t position = 0;
+};
+
+using ReadAnswer = std::variant<StudentAnswer, InvalidAnswer>;
+
+// Reads a student's answer of the expected shape. What it accepts (a label
+// before the last top-level '=', '≈' or ':' is skipped in each: q = ..., θ ≈ 65.9°):
+//   Quaternion: [a, b, c, d], (a, b, c, d), <a, b, c, d>, [a, (x, y, z)],
+//               [a, <x, y, z>], a + bi + cj + dk (any order, implicit coefficients)
+//   Vector:     (x, y, z), <x, y, z>, ⟨x, y, z⟩, [x, y, z], xi + yj + zk
+//   Matrix:     [[a, b, c], [d, e, f], [g, h, i]], with ( ) too, \begin{bmatrix} ... \end{bmatrix}
+//   Parts:      5, (3, 1, 7) | a = 5, v = (3, 1, 7) | 5 and (3, 1, 7) | [5, (3, 1, 7)] |
+//               real part: 5, vector part: (3, 1, 7)
+//               (';' separates too; the vector part may be 3i + j + 7k)
+//   Angle:      65.9, 65.9°, 65.9 deg, 65.9 degrees (degrees), 1.15 rad, π/2 (radians)
+//   Scalar:     a number
+// Numbers are those of parse_number, plus π (an approximate number outside angles).
+// Anything else is an InvalidAnswer, never an error; a well-formed answer of
+// another shape says what it reads as ("expected a quaternion such as [1, 2, 3, 4];
+// this reads as a vector").
+ReadAnswer read_answer(std::string_view text, AnswerShape expected);
+
+// As above, but an answer that reads as one of the `also` shapes is returned with
+// that shape instead of refused: the checker passes the shapes of the problem's
+// common mistakes, so that a quaternion written for a dot product can be named.
+ReadAnswer read_answer(std::string_view text, AnswerShape expected, std::span<const AnswerShape> also);
+
+// "a quaternion such as [1, 2, 3, 4]", "a vector such as (1, 2, 3)", ...: the
+// expected shape as the reader's messages name it.
+std::string shape_description(AnswerShape shape);
+
+} // namespace qtutor

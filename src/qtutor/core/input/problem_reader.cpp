@@ -1,0 +1,103 @@
+#include "qtutor/core/input/problem_reader.hpp"
+
+#include <array>
+#include <stdexcept>
+#include <string_view>
+
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/input/input_parser.hpp"
+
+namespace qtutor {
+
+namespace {
+
+// Where an operand goes in the Problem (problem.hpp lists the fields per kind).
+enum class Field { Quaternions, Scalars, Axis, Angle, Vector };
+
+struct OperandName {
+    std::string_view name; // as in kind.hpp's usage strings
+    Operand type;
+    Field field;
+};
+
+constexpr std::array<OperandName, 9> operand_names{{
+    {"Q", Operand::Quaternion, Field::Quaternions},
+    {"Q1", Operand::Quaternion, Field::Quaternions},
+    {"Q2", Operand::Quaternion, Field::Quaternions},
+    {"A", Operand::Scalar, Field::Scalars},
+    {"B", Operand::Scalar, Field::Scalars},
+    {"REAL", Operand::Scalar, Field::Scalars},
+    {"AXIS", Operand::Vector, Field::Axis},
+    {"ANGLE", Operand::Angle, Field::Angle},
+    {"VECTOR", Operand::Vector, Field::Vector},
+}};
+
+const OperandName& operand_name(std::string_view name) {
+    for (const auto& o : operand_names) {
+        if (o.name == name) return o;
+    }
+    throw std::logic_error("read_problem: unknown operand name in a usage string: " + std::string(name));
+}
+
+
+std::string count_phrase(std::size_t count) { return std::to_string(count) + (count == 1 ? " operand" : " operands"); }
+
+// "rotate takes 2 operands (Q VECTOR) or 3 operands (AXIS ANGLE VECTOR), got 1"
+std::string count_message(const KindInfo& info, const std::vector<std::vector<std::string_view>>& forms,
+                          std::size_t got) {
+    std::string message = std::string(info.name) + " takes ";
+    for (std::size_t f = 0; f < forms.size(); ++f) {
+        if (f > 0) message += " or ";
+        message += count_phrase(forms[f].size()) + " (";
+        for (std::size_t i = 0; i < forms[f].size(); ++i) {
+            if (i > 0) message += ' ';
+            message += forms[f][i];
+        }
+        message += ')';
+    }
+    return message + ", got " + std::to_string(got);
+}
+
+void read_operand(Problem& problem, const OperandName& operand, const std::string& text) {
+    switch (operand.type) {
+    case Operand::Quaternion:
+        problem.quaternions.push_back(parse_quaternion(text));
+        return;
+    case Operand::Scalar:
+        problem.scalars.push_back(parse_number(text));
+        return;
+    case Operand::Angle:
+        problem.angle = parse_angle(text);
+        return;
+    case Operand::Vector:
+        (operand.field == Field::Axis ? problem.axis : problem.vector) = parse_vector(text);
+        return;
+    }
+}
+
+} // namespace
+
+Problem read_problem(Kind kind, const std::vector<std::string>& operands) {
+    const KindInfo& info = kind_info(kind);
+    const auto forms = operand_forms(info);
+    const std::vector<std::string_view>* form = nullptr;
+    for (const auto& f : forms) {
+        if (f.size() == operands.size()) form = &f;
+    }
+    if (form == nullptr) throw Error(count_message(info, forms, operands.size()));
+
+    Problem problem;
+    problem.kind = kind;
+    for (std::size_t i = 0; i < operands.size(); ++i) {
+        const OperandName& operand = operand_name((*form)[i]);
+        try {
+            read_operand(problem, operand, operands[i]);
+        } catch (const InputError& e) {
+            throw InputError("operand " + std::to_string(i + 1) + " (" + std::string(operand.name) + "): " + e.what(),
+                             e.input(), e.position());
+        }
+    }
+    return problem;
+}
+
+} // namespace qtutor

@@ -1,0 +1,79 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "qtutor/core/math/rational.hpp"
+
+namespace qtutor {
+
+// One term r·√s of an exact number: a nonzero rational coefficient and a
+// square-free radicand s ≥ 1 (s = 1 is the rational part).
+struct SurdTerm {
+    Rational coefficient;
+    std::int64_t radicand = 1;
+
+    friend bool operator==(const SurdTerm&, const SurdTerm&) = default;
+};
+
+// An exact real number Σ rᵢ·√sᵢ: rational rᵢ, distinct square-free sᵢ, kept
+// canonical (sorted by radicand, no zero terms), so equality is structural and
+// zero is the empty sum. Closed under + − × ÷; every operation is exact or
+// throws OverflowError (also for radicands above 10^12, which could not be
+// factored quickly); division by zero throws MathError.
+class Exact {
+public:
+    Exact() = default;
+    Exact(Rational value); // NOLINT(google-explicit-constructor)
+    Exact(std::int64_t value) : Exact(Rational(value)) {} // NOLINT(google-explicit-constructor)
+
+    // r·√n for any n ≥ 0; n is reduced (√8 = 2√2). Throws MathError for n < 0.
+    static Exact sqrt_of(std::int64_t n, Rational coefficient = 1);
+    // √r for a rational r ≥ 0, in the form (a/b)√s.
+    static Exact sqrt_of(const Rational& r);
+
+    const std::vector<SurdTerm>& terms() const { return m_terms; }
+    bool is_zero() const { return m_terms.empty(); }
+    bool is_rational() const { return m_terms.empty() || (m_terms.size() == 1 && m_terms[0].radicand == 1); }
+    // The value as a Rational; only valid when is_rational().
+    Rational rational() const;
+    // The square root when this is a rational ≥ 0 (always exact then), else nothing.
+    std::optional<Exact> sqrt() const;
+
+    // Exact sign: −1, 0 or +1 (no floating point involved).
+    int sign() const;
+    double to_double() const;
+
+    Exact operator-() const;
+    Exact& operator+=(const Exact& other);
+    Exact& operator-=(const Exact& other);
+    Exact& operator*=(const Exact& other);
+    Exact& operator/=(const Exact& other);
+
+    friend Exact operator+(Exact a, const Exact& b) { return a += b; }
+    friend Exact operator-(Exact a, const Exact& b) { return a -= b; }
+    friend Exact operator*(Exact a, const Exact& b) { return a *= b; }
+    friend Exact operator/(Exact a, const Exact& b) { return a /= b; }
+
+    friend bool operator==(const Exact&, const Exact&) = default;
+    friend bool operator<(const Exact& a, const Exact& b) { return (a - b).sign() < 0; }
+    friend bool operator>(const Exact& a, const Exact& b) { return b < a; }
+    friend bool operator<=(const Exact& a, const Exact& b) { return !(b < a); }
+    friend bool operator>=(const Exact& a, const Exact& b) { return !(a < b); }
+
+    Exact abs() const { return sign() < 0 ? -*this : *this; }
+
+private:
+    void add_term(const SurdTerm& term);
+    std::vector<SurdTerm> m_terms;
+};
+
+// n = k²·s with s square-free; returns {k, s}. Throws MathError for n < 0.
+struct SquareFreeSplit {
+    std::int64_t root;      // k
+    std::int64_t radicand;  // s
+};
+SquareFreeSplit split_square_free(std::int64_t n);
+
+} // namespace qtutor

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "qtutor/core/math/angle.hpp"
+#include "qtutor/core/model/kind.hpp"
+#include "qtutor/core/math/number.hpp"
+#include "qtutor/core/math/quaternion.hpp"
+#include "qtutor/core/math/vec3.hpp"
+
+namespace qtutor {
+
+// One problem of a kind, with its operands. Which fields a kind uses:
+//   parts, norm, length, normalize, conjugate, inverse, matrix: quaternions = {q}
+//   dot, add, product, angle:                                   quaternions = {q₁, q₂}
+//   combine:            scalars = {a, b}, quaternions = {q₁, q₂}
+//   from-parts:         scalars = {real}, vector = v
+//   vector:             vector = v
+//   rotation, exp, rodrigues: axis, angle
+//   rotate:             quaternions = {q} or axis + angle; vector = v
+struct Problem {
+    Kind kind = Kind::Parts;
+    std::vector<Quaternion> quaternions;
+    std::vector<Number> scalars;
+    std::optional<Vec3> axis;
+    std::optional<Angle> angle;
+    std::optional<Vec3> vector;
+};
+
+} // namespace qtutor

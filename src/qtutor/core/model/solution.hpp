@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "qtutor/core/model/expr.hpp"
+#include "qtutor/core/math/number.hpp"
+#include "qtutor/core/model/problem.hpp"
+
+namespace qtutor {
+
+// One step of a worked solution: what is done (a phrase key of
+// content/phrases.json, e.g. "product.cross"), the equation chain that does
+// it, and the steps nested inside it (the dot and cross product of a product).
+struct Step {
+    std::string phrase;
+    Expr math; // may be empty for a step that only says something
+    std::vector<Step> substeps;
+};
+
+// What the final answer is, which decides how values are laid out and checked.
+enum class AnswerShape {
+    Scalar,     // values = {x}: norm, length, dot
+    Angle,      // values = {degrees}
+    Quaternion, // values = {w, x, y, z}
+    Vector,     // values = {x, y, z}
+    Matrix,     // values = 9 entries, row by row
+    Parts,      // values = {real, x, y, z}: real part and vector part
+};
+
+// How many values an answer of the shape holds: 1, 1, 4, 3, 9, 4.
+constexpr std::size_t answer_value_count(AnswerShape shape) {
+    switch (shape) {
+        case AnswerShape::Scalar:
+        case AnswerShape::Angle: return 1;
+        case AnswerShape::Vector: return 3;
+        case AnswerShape::Quaternion:
+        case AnswerShape::Parts: return 4;
+        case AnswerShape::Matrix: return 9;
+    }
+    return 0;
+}
+
+struct Answer {
+    AnswerShape shape = AnswerShape::Scalar;
+    std::vector<Number> values;
+    std::vector<NumberForm> forms; // how each value is written; same size as values
+    Expr display;                  // the final line, e.g. q₁q₂ = [4, 3, 4, 7]
+};
+
+// A worked solution: the problem, what was given (as math), the steps in
+// order, the answer, and notes (phrase keys with optional math) such as
+// "q and −q are the same rotation".
+struct Solution {
+    Problem problem;
+    Expr given;
+    std::vector<Step> steps;
+    Answer answer;
+    std::vector<Step> notes;
+};
+
+} // namespace qtutor

@@ -1,0 +1,114 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "qtutor/core/model/kind.hpp"
+#include "qtutor/core/model/solution.hpp"
+
+// The picture of a rotation (kinds rotation, rotate, matrix, rodrigues, exp):
+// the x, y, z axes, the rotation axis, a vector before and after the turn and
+// the arc of the turn, in one fixed 3-D view. The geometry is made here once,
+// as neutral 2-D shapes; svg_picture and tikz_picture only write them out.
+namespace qtutor {
+
+struct Point2 {
+    double x = 0;
+    double y = 0; // up
+};
+
+struct Point3 {
+    double x = 0;
+    double y = 0;
+    double z = 0;
+};
+
+// The fixed view: an orthographic projection seen from azimuth 30° and
+// elevation 20°, so that z points up, y to the right and x towards the viewer
+// (down and to the left). One model unit gives at most one unit of the plane.
+Point2 project(const Point3& p);
+
+// What a shape shows; writers choose its colour from this, and SVG names it as
+// the class of the element ("vector-after").
+enum class PictureRole { CoordinateAxis, RotationAxis, Before, After, Arc };
+
+// The class name of a role: coordinate-axis, rotation-axis, vector-before, vector-after, arc.
+const char* role_name(PictureRole role);
+
+// The colour of a role, the same in every writer: grey axes, a dark rotation
+// axis, the vector blue before and red after the turn, a green arc.
+struct Rgb {
+    int red, green, blue;
+};
+Rgb role_colour(PictureRole role);
+
+// The height of the labels' type in centimetres (about LaTeX's \small).
+inline constexpr double picture_font_size = 0.35;
+
+// An open polyline (two points for a straight line), in centimetres.
+struct PictureLine {
+    PictureRole role;
+    std::vector<Point2> points;
+    double width = 0.02; // cm
+    bool dashed = false;
+};
+
+// A filled arrow head: corners[0] is its point.
+struct PictureHead {
+    PictureRole role;
+    std::array<Point2, 3> corners;
+};
+
+// Where the point `at` is on the label's box, as TikZ names it: West means the
+// label's left edge, middle height, is at `at`.
+enum class LabelAnchor { Center, North, South, East, West, NorthEast, NorthWest, SouthEast, SouthWest };
+
+// A text label in two spellings: Unicode for SVG, LaTeX (math in $…$) for TikZ.
+struct PictureLabel {
+    PictureRole role;
+    Point2 at;
+    LabelAnchor anchor = LabelAnchor::Center;
+    std::string text;
+    std::string latex;
+    bool italic = true; // a name (x, u⃗); an equation like θ = 90° is upright in SVG
+};
+
+using PictureShape = std::variant<PictureLine, PictureHead, PictureLabel>;
+
+// The caption in the spellings of the documents: Unicode text (the SVG's
+// <title>, HTML), LaTeX text with $…$ math, and Markdown with $…$ math.
+struct PictureCaption {
+    std::string text;
+    std::string latex;
+    std::string markdown;
+};
+
+// A finished picture: shapes in drawing order (later ones on top), in
+// centimetres, and the box they fit in.
+struct RotationPicture {
+    double scale = 1;  // centimetres per model unit: a vector v is drawn to scale·project(v)
+    Point2 min, max;   // the bounding box, labels and a margin included
+    std::vector<PictureShape> shapes;
+    PictureCaption caption;
+};
+
+// True for the kinds that have a picture: rotation, rotate, matrix, rodrigues, exp.
+bool has_rotation_picture(Kind kind);
+
+// The picture of a solved rotation problem, drawn from the solution's numbers
+// (converted to double only for drawing): for rotate the given vector u⃗ and
+// the solver's u⃗'; for the other kinds, which turn no vector of their own, the
+// basis vector i⃗, j⃗ or k⃗ least aligned with the axis and its image (a column
+// of the answer matrix for matrix and rodrigues, q[0, e⃗]q̃ with the answer q
+// for rotation and exp). Nothing for other kinds. Throws std::logic_error for a
+// solution whose answer does not have the kind's shape.
+std::optional<RotationPicture> rotation_picture(const Solution& solution);
+
+// A coordinate as both writers print it: at most three decimals, no trailing
+// zeros, no "-0", "." as the decimal point whatever the locale.
+std::string picture_number(double value);
+
+} // namespace qtutor

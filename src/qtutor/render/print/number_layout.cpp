@@ -1,0 +1,123 @@
+#include "qtutor/render/print/number_layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "qtutor/core/base/checked_int.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/math/rational.hpp"
+
+namespace qtutor::detail {
+
+namespace {
+
+std::int64_t lcm64(std::int64_t a, std::int64_t b) { return checked_mul(a / gcd64(a, b), b); }
+
+// Digits of an approximate value; a value that rounds to zero loses its sign.
+NumberLayout decimal_layout(double value, int places) {
+    NumberLayout layout;
+    layout.decimal = fmt::format("{:.{}f}", std::fabs(value), std::max(places, 0));
+    const bool nonzero = std::any_of(layout.decimal.begin(), layout.decimal.end(), [](char c) { return c >= '1' && c <= '9'; });
+    layout.negative = value < 0 && nonzero;
+    return layout;
+}
+
+// 45/2 → "22.5": a rational whose denominator has no prime but 2 and 5, else nothing.
+std::optional<std::string> terminating_decimal(const Rational& r) {
+    std::int64_t den = r.den();
+    int twos = 0;
+    int fives = 0;
+    while (den % 2 == 0) { den /= 2; ++twos; }
+    while (den % 5 == 0) { den /= 5; ++fives; }
+    if (den != 1) return std::nullopt;
+    const int places = std::max(twos, fives);
+    try {
+        std::int64_t scale = 1;
+        for (int i = 0; i < places; ++i) scale = checked_mul(scale, 10);
+        const std::int64_t scaled = checked_mul(checked_abs(r.num()), scale / r.den());
+        std::string digits = fmt::format("{:0{}}", scaled, places + 1);
+        digits.insert(digits.size() - static_cast<std::size_t>(places), ".");
+        return digits;
+    } catch (const OverflowError&) {
+        return std::nullopt;
+    }
+}
+
+} // namespace
+
+std::optional<std::int64_t> exact_integer(const Number& n) {
+    if (!n.is_exact()) return std::nullopt;
+    const auto& terms = n.exact().terms();
+    if (terms.empty()) return 0;
+    if (terms.size() != 1 || terms[0].radicand != 1 || !terms[0].coefficient.is_integer()) return std::nullopt;
+    const std::int64_t value = terms[0].coefficient.num();
+    if (value == std::numeric_limits<std::int64_t>::min()) return std::nullopt; // layout_number reports its overflow
+    return value;
+}
+
+NumberLayout layout_number(const Number& n, NumberForm form, const PrintOptions& options, bool in_degrees) {
+    if (!n.is_exact()) return decimal_layout(n.to_double(), in_degrees ? options.degree_decimals : options.decimals);
+
+    const auto& terms = n.exact().terms();
+    NumberLayout layout;
+    if (terms.empty()) {
+        layout.numerator.push_back({false, 0, 1});
+        return layout;
+    }
+
+    if (in_degrees && n.exact().is_rational() && !terms[0].coefficient.is_integer()) {
+        if (auto digits = terminating_decimal(terms[0].coefficient)) {
+            layout.negative = terms[0].coefficient.sign() < 0;
+            layout.decimal = *digits;
+            return layout;
+        }
+    }
+
+    if (terms.size() == 1 && terms[0].radicand > 1 && form == NumberForm::RootInDenominator && !options.rationalize) {
+        // (p/q)√s = (p·s/q)/√s: the chapter's form after dividing by a root.
+        const Rational above = terms[0].coefficient * Rational(terms[0].radicand);
+        layout.negative = above.sign() < 0;
+        layout.numerator.push_back({false, checked_abs(above.num()), 1});
+        layout.denominator = above.den();
+        layout.denominator_radicand = terms[0].radicand;
+        return layout;
+    }
+
+    // Canonical order is by ascending radicand; the chapter writes the rational
+    // part first, then the roots by descending radicand: (2 + √3)/4, (√6 + √2)/4.
+    std::vector<SurdTerm> ordered(terms.begin(), terms.end());
+    const auto roots_begin = ordered.begin() + (ordered.front().radicand == 1 ? 1 : 0);
+    std::reverse(roots_begin, ordered.end());
+
+    std::int64_t denominator = 1;
+    for (const auto& term : ordered) denominator = lcm64(denominator, term.coefficient.den());
+    std::vector<std::int64_t> numerators;
+    for (const auto& term : ordered) numerators.push_back(checked_mul(term.coefficient.num(), denominator / term.coefficient.den()));
+
+    const bool all_negative = std::all_of(numerators.begin(), numerators.end(), [](std::int64_t v) { return v < 0; });
+    if (all_negative) {
+        layout.negative = true;
+        for (auto& v : numerators) v = checked_neg(v);
+    } else if (numerators.front() < 0) {
+        // Lead with a positive term: (√2 − √6)/4 rather than (−√6 + √2)/4.
+        const auto positive = std::find_if(numerators.begin(), numerators.end(), [](std::int64_t v) { return v > 0; });
+        const auto index = positive - numerators.begin();
+        std::rotate(numerators.begin(), positive, positive + 1);
+        std::rotate(ordered.begin(), ordered.begin() + index, ordered.begin() + index + 1);
+    }
+
+    // Without a denominator to hold them together, −2 − √3 keeps a minus on every term.
+    const bool minus_each = all_negative && denominator == 1;
+    for (std::size_t i = 0; i < ordered.size(); ++i) {
+        layout.numerator.push_back({numerators[i] < 0 || (minus_each && i > 0), checked_abs(numerators[i]), ordered[i].radicand});
+    }
+    layout.denominator = denominator;
+    return layout;
+}
+
+} // namespace qtutor::detail

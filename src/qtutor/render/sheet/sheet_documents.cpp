@@ -1,0 +1,280 @@
+#include "qtutor/render/sheet/sheet_documents.hpp"
+
+#include <algorithm>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "qtutor/core/generate/generator_spec.hpp"
+#include "qtutor/core/model/kind.hpp"
+#include "qtutor/render/print/answer_display.hpp"
+#include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/render/solution/html_renderer.hpp"
+#include "qtutor/render/text/html_text.hpp"
+#include "qtutor/render/sheet/katex_assets.hpp"
+#include "qtutor/render/solution/latex_renderer.hpp"
+#include "qtutor/render/text/latex_text.hpp"
+#include "qtutor/render/solution/markdown_renderer.hpp"
+#include "qtutor/render/solution/prompt_renderer.hpp"
+#include "qtutor/render/picture/sheet_pictures.hpp"
+
+namespace qtutor {
+
+namespace {
+
+using nlohmann::json;
+
+enum class Document { Worksheet, AnswerKey };
+
+bool is_control(char c) { return (static_cast<unsigned char>(c) < 0x20) || c == 0x7F; }
+
+// The text with every byte that does not belong to a well-formed UTF-8
+// character (a roster saved as Latin-1) replaced, and control characters
+// (TeX rejects most; a blank line would end a paragraph) made spaces.
+std::string clean_text(std::string_view text, std::string_view replacement) {
+    std::string out;
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const auto lead = static_cast<unsigned char>(text[i]);
+        std::size_t length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
+        bool valid = length > 0 && i + length <= text.size() && !(lead == 0xC0 || lead == 0xC1 || lead > 0xF4);
+        for (std::size_t k = 1; valid && k < length; ++k) valid = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+        if (!valid) {
+            out += replacement;
+            ++i;
+            continue;
+        }
+        if (length == 1 && is_control(text[i])) {
+            out += ' ';
+        } else {
+            out.append(text.substr(i, length));
+        }
+        i += length;
+    }
+    return out;
+}
+
+// User text for LaTeX: clean_text, latex_text, and also the characters T1
+// fonts would turn into something else (' and ` into curly quotes, -- into a
+// dash, ,, into a low quote), so that the PDF shows the text as written.
+std::string latex_user_text(const std::string& raw) {
+    const std::string text = clean_text(raw, "?");
+    std::string out;
+    std::string run;
+    const auto flush = [&] {
+        out += latex_text(run);
+        run.clear();
+    };
+    for (const char c : text) {
+        switch (c) {
+        case '\'': flush(); out += "\\textquotesingle{}"; break;
+        case '`': flush(); out += "\\textasciigrave{}"; break;
+        case '-': flush(); out += "-{}"; break;
+        case ',': flush(); out += ",{}"; break;
+        default: run += c; break;
+        }
+    }
+    flush();
+    return out;
+}
+
+// User text for Markdown: clean_text, markdown_inline_text, and # (a heading when a
+// template puts the text at the start of a line), and a leading list or
+// heading-underline marker. CommonMark shows a backslash-escaped punctuation
+// character as itself.
+std::string markdown_user_text(const std::string& text) {
+    std::string out;
+    for (const char c : markdown_inline_text(clean_text(text, "\uFFFD"))) {
+        if (c == '#') out += '\\';
+        out += c;
+    }
+    if (!out.empty() && (out.front() == '-' || out.front() == '+' || out.front() == '=')) out.insert(0, "\\");
+    // "1. " or "1) " at the start would begin an ordered list ("5.a" would not).
+    const std::size_t digits = out.find_first_not_of("0123456789");
+    if (digits > 0 && digits != std::string::npos && (out[digits] == '.' || out[digits] == ')') &&
+        (digits + 1 == out.size() || out[digits + 1] == ' ')) {
+        out.insert(digits, "\\");
+    }
+    return out;
+}
+
+// User text for HTML: clean_text (a control character would make the page
+// invalid), then html_text, so that it is shown as written and never read as markup.
+std::string html_user_text(const std::string& text) { return html_text(clean_text(text, "\uFFFD")); }
+
+// {{x}} in a template: user text made safe for the format.
+TemplateSet::Escape escape_for(DocumentFormat format) {
+    if (format == DocumentFormat::Latex) return latex_user_text;
+    if (format == DocumentFormat::Html) return html_user_text;
+    return markdown_user_text;
+}
+
+std::string template_name(DocumentFormat format, std::string_view document) {
+    const char* folder = format == DocumentFormat::Latex ? "tex/" : format == DocumentFormat::Html ? "html/" : "md/";
+    return std::string(folder) + std::string(document) + ".mustache";
+}
+
+// A string member, or null (false in a template) when empty.
+json text_or_null(const std::string& text) { return text.empty() ? json(nullptr) : json(text); }
+
+const char* points_word(int points) { return points == 1 ? "point" : "points"; }
+
+int step_count(const std::vector<Step>& steps) {
+    int count = 0;
+    for (const auto& s : steps) count += 1 + step_count(s.substeps);
+    return count;
+}
+
+// The section rule in the format: LaTeX as written in content/sections.json;
+// Markdown keeps its $…$ math and escapes the words between; HTML escapes the
+// words and makes each $…$ an html_math_tex element.
+std::string rule_text(const SectionSpec& section, DocumentFormat format) {
+    if (format == DocumentFormat::Latex) return section.rule.latex;
+    std::string out;
+    const std::string& latex = section.rule.latex;
+    std::size_t pos = 0;
+    bool in_math = false;
+    while (pos <= latex.size()) {
+        const std::size_t dollar = latex.find('$', pos);
+        const std::string piece = latex.substr(pos, dollar == std::string::npos ? std::string::npos : dollar - pos);
+        if (format == DocumentFormat::Html) {
+            out += in_math ? html_math_tex(piece) : html_text(piece);
+        } else {
+            out += in_math ? "$" + piece + "$" : markdown_inline_text(piece);
+        }
+        if (dollar == std::string::npos) break;
+        in_math = !in_math;
+        pos = dollar + 1;
+    }
+    return out;
+}
+
+std::string math(const Expr& e, DocumentFormat format, const PrintOptions& options) {
+    if (format == DocumentFormat::Html) return html_math(e, options);
+    PrintOptions latex = options;
+    if (format == DocumentFormat::Markdown) latex.latex_breaks = false;
+    return "$" + print(e, Syntax::Latex, latex) + "$";
+}
+
+json item_data(const SolvedExercise& item, int number, int points, Document document, DocumentFormat format,
+               const PrintOptions& options) {
+    const PromptSyntax syntax = format == DocumentFormat::Latex ? PromptSyntax::Latex
+                                : format == DocumentFormat::Html  ? PromptSyntax::Html
+                                                                  : PromptSyntax::Markdown;
+    json out;
+    out["number"] = number;
+    out["id"] = item.exercise.id;
+    out["kind"] = std::string(kind_info(item.exercise.problem.kind).name);
+    out["points"] = points;
+    out["points_word"] = points_word(points);
+    out["prompt"] = render_prompt(item.exercise, syntax, options);
+    // Room to work: a line per step of the worked solution, within reason.
+    out["work_lines"] = std::clamp(2 + step_count(item.solution.steps), 4, 14);
+    if (document == Document::AnswerKey) {
+        out["answer"] = math(answer_expression(item.solution.answer), format, options);
+        out["solution"] = format == DocumentFormat::Latex ? render_latex_fragment(item.solution, options)
+                          : format == DocumentFormat::Html  ? render_html_fragment(item.solution, options)
+                                                            : render_markdown_fragment(item.solution, options);
+    }
+    return out;
+}
+
+// Consecutive items of one section form a group; numbers run across the sheet.
+json sections_data(const SheetVariant& variant, int points, Document document, DocumentFormat format,
+                   const PrintOptions& options) {
+    json sections = json::array();
+    std::string current;
+    int number = 0;
+    for (const auto& item : variant.items) {
+        const std::string slug = item_section(item.exercise);
+        if (sections.empty() || slug != current) {
+            const SectionSpec& spec = section(slug);
+            sections.push_back({{"number", spec.chapter},
+                                {"slug", spec.slug},
+                                {"title", spec.title},
+                                {"rule", rule_text(spec, format)},
+                                {"items", json::array()}});
+            current = slug;
+        }
+        sections.back()["items"].push_back(item_data(item, ++number, points, document, format, options));
+    }
+    return sections;
+}
+
+// The teacher's header: title, school, course, date, header_line.
+json header_data(const SheetHeader& header) {
+    std::string header_line;
+    for (const std::string* part : {&header.school, &header.course, &header.date}) {
+        if (!part->empty()) header_line += (header_line.empty() ? "" : " \u2014 ") + *part;
+    }
+    json out;
+    out["title"] = text_or_null(header.title);
+    out["school"] = text_or_null(header.school);
+    out["course"] = text_or_null(header.course);
+    out["date"] = text_or_null(header.date);
+    out["header_line"] = text_or_null(header_line);
+    out["points_per_exercise"] = header.points_per_exercise;
+    return out;
+}
+
+// Everything a worksheet or an answer key template can name (templates/README.md).
+json variant_data(const SheetHeader& header, const SheetVariant& variant, Document document, DocumentFormat format,
+                  const PrintOptions& options) {
+    const int count = static_cast<int>(variant.items.size());
+    const int total = count * header.points_per_exercise;
+    json out = header_data(header);
+    out["has_student"] = variant.student.has_value();
+    if (variant.student) {
+        out["student_id"] = text_or_null(variant.student->id);
+        out["student_name"] = text_or_null(variant.student->name);
+    }
+    out["seed"] = std::to_string(variant.seed);
+    out["exercise_count"] = count;
+    out["points_word"] = points_word(header.points_per_exercise);
+    out["total_points"] = total;
+    out["total_points_word"] = points_word(total);
+    out["answer_key"] = document == Document::AnswerKey;
+    out["sections"] = sections_data(variant, header.points_per_exercise, document, format, options);
+    out["has_pictures"] = false;
+    if (document == Document::AnswerKey && header.pictures) add_item_pictures(out, variant, format);
+    if (format == DocumentFormat::Html) {
+        // Inline, so that one page alone renders its math offline.
+        out["katex_style"] = katex_style();
+        out["katex_script"] = std::string(katex_script());
+    }
+    return out;
+}
+
+} // namespace
+
+std::string item_section(const Exercise& exercise) {
+    return exercise.section.empty() ? section_of(exercise.problem.kind).slug : exercise.section;
+}
+
+std::string render_worksheet(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
+                             const TemplateSet& templates, const PrintOptions& options) {
+    return templates.render(template_name(format, "worksheet"),
+                            variant_data(header, variant, Document::Worksheet, format, options), escape_for(format));
+}
+
+std::string render_answer_key(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
+                              const TemplateSet& templates, const PrintOptions& options) {
+    return templates.render(template_name(format, "answer-key"),
+                            variant_data(header, variant, Document::AnswerKey, format, options), escape_for(format));
+}
+
+std::string render_combined_worksheets(const SheetHeader& header, const std::vector<SheetVariant>& variants,
+                                       const TemplateSet& templates, const PrintOptions& options) {
+    json data = header_data(header);
+    data["variant_count"] = variants.size();
+    json list = json::array();
+    for (const auto& variant : variants) {
+        list.push_back(variant_data(header, variant, Document::Worksheet, DocumentFormat::Latex, options));
+    }
+    data["variants"] = std::move(list);
+    return templates.render("tex/worksheets.mustache", data, escape_for(DocumentFormat::Latex));
+}
+
+} // namespace qtutor

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "qtutor/core/model/exercise.hpp"
+#include "qtutor/core/model/solution.hpp"
+#include "qtutor/render/print/expr_printer.hpp"
+#include "qtutor/render/sheet/template_set.hpp"
+
+namespace qtutor {
+
+// What the teacher puts at the top of a sheet; all of it is escaped for the
+// format it goes into. Empty fields are left out.
+struct SheetHeader {
+    std::string title;
+    std::string school;
+    std::string course;
+    std::string date;
+    int points_per_exercise = 1;
+    bool pictures = true; // answer keys draw the rotation exercises (sheet_pictures.hpp)
+};
+
+// One student of a roster.
+struct StudentInfo {
+    std::string id;
+    std::string name;
+};
+
+// An exercise of a sheet with its worked solution (solve(exercise.problem)).
+struct SolvedExercise {
+    Exercise exercise;
+    Solution solution;
+};
+
+// One student's version of the sheet (or the only one, without a roster).
+struct SheetVariant {
+    std::optional<StudentInfo> student;
+    std::uint64_t seed = 0;
+    std::vector<SolvedExercise> items;
+};
+
+// The document formats a sheet is written in. Html pages carry KaTeX inline
+// (style, fonts and script) and render their math offline.
+enum class DocumentFormat { Markdown, Latex, Html };
+
+// The worksheet of a variant (md/, tex/ or html/worksheet.mustache):
+// header, name, student id and score lines, then the exercises grouped by
+// section with the section's rule, numbered 1..n, each with its points and
+// prompt. Same inputs give the same bytes. Throws qtutor::Error for a template
+// problem or an unknown section slug, std::out_of_range for an unknown prompt.
+std::string render_worksheet(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
+                             const TemplateSet& templates, const PrintOptions& options = {});
+
+// The answer key of a variant (md/, tex/ or html/answer-key.mustache): as the
+// worksheet, with every exercise's full worked solution (the steps of `qtutor
+// solve`, the answer and the notes; foldable in HTML). Throws like render_worksheet.
+std::string render_answer_key(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
+                              const TemplateSet& templates, const PrintOptions& options = {});
+
+// One LaTeX document with the worksheets of all variants, each starting on a
+// new page with its page numbers from 1 (tex/worksheets.mustache), ready to
+// print. Throws like render_worksheet.
+std::string render_combined_worksheets(const SheetHeader& header, const std::vector<SheetVariant>& variants,
+                                       const TemplateSet& templates, const PrintOptions& options = {});
+
+// The name of the section group an item belongs to: the exercise's section
+// slug, or the section of its kind when the exercise names none.
+std::string item_section(const Exercise& exercise);
+
+} // namespace qtutor

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "qtutor/core/model/solution.hpp"
+#include "qtutor/render/print/expr_printer.hpp"
+#include "qtutor/catalog/phrase_source.hpp"
+
+namespace qtutor {
+
+// A worked solution as GitHub-style Markdown: a "##" title, the given data,
+// the steps as a numbered list with LaTeX math in $…$ (substeps as nested
+// lists), "**Answer:**" and the notes. \allowbreak is left out (MathJax 3 does
+// not know it). Throws std::logic_error for a phrase key the source does not know.
+std::string render_markdown(const Solution& solution, const PrintOptions& options = {},
+                            const PhraseSource& phrases = catalog_phrase);
+
+// The steps, "**Answer:**" and the notes of render_markdown, without its title
+// and given data: for embedding under an exercise whose prompt states them.
+// Throws like render_markdown.
+std::string render_markdown_fragment(const Solution& solution, const PrintOptions& options = {},
+                                     const PhraseSource& phrases = catalog_phrase);
+
+// Text with the characters that would start Markdown inline syntax or an
+// HTML entity (\ ` * _ [ ] < > $ | & ~) escaped; newlines become spaces.
+std::string markdown_inline_text(std::string_view text);
+
+} // namespace qtutor

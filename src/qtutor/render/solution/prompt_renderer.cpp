@@ -1,0 +1,100 @@
+#include "qtutor/render/solution/prompt_renderer.hpp"
+
+#include <stdexcept>
+
+#include "qtutor/core/solve/answer.hpp"
+#include "qtutor/core/solve/literals.hpp"
+#include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/render/solution/html_renderer.hpp"
+#include "qtutor/render/text/html_text.hpp"
+#include "qtutor/render/text/latex_text.hpp"
+#include "qtutor/render/solution/markdown_renderer.hpp"
+
+namespace qtutor {
+
+namespace {
+
+[[noreturn]] void missing(std::string_view placeholder) {
+    throw std::logic_error("prompt placeholder {" + std::string(placeholder) + "}: the problem has no such operand");
+}
+
+const Quaternion& quaternion_at(const Problem& problem, std::size_t i, std::string_view placeholder) {
+    if (i >= problem.quaternions.size()) missing(placeholder);
+    return problem.quaternions[i];
+}
+
+const Number& scalar_at(const Problem& problem, std::size_t i, std::string_view placeholder) {
+    if (i >= problem.scalars.size()) missing(placeholder);
+    return problem.scalars[i];
+}
+
+Expr given_quaternion(const Quaternion& q) {
+    return solvers::quaternion_literal(q, solvers::guessed_forms(solvers::values_of(q)));
+}
+
+std::string math(const Expr& e, PromptSyntax syntax, const PrintOptions& options) {
+    switch (syntax) {
+    case PromptSyntax::Unicode: return print(e, Syntax::Unicode, options);
+    case PromptSyntax::Markdown: {
+        PrintOptions markdown = options;
+        markdown.latex_breaks = false; // MathJax 3 does not know \allowbreak
+        return "$" + print(e, Syntax::Latex, markdown) + "$";
+    }
+    case PromptSyntax::Latex: return "$" + print(e, Syntax::Latex, options) + "$";
+    case PromptSyntax::Html: return html_math(e, options);
+    }
+    throw std::logic_error("unknown prompt syntax");
+}
+
+std::string words(std::string_view text, PromptSyntax syntax) {
+    switch (syntax) {
+    case PromptSyntax::Unicode: return std::string(text);
+    case PromptSyntax::Markdown: return markdown_inline_text(text);
+    case PromptSyntax::Latex: return latex_text(text);
+    case PromptSyntax::Html: return html_text(text);
+    }
+    throw std::logic_error("unknown prompt syntax");
+}
+
+} // namespace
+
+Expr prompt_operand(const Problem& problem, std::string_view placeholder) {
+    // Combine reads A Q1 B Q2: scalars {a, b}; from-parts has scalars {real}.
+    if (placeholder == "q") return given_quaternion(quaternion_at(problem, 0, placeholder));
+    if (placeholder == "q1") return given_quaternion(quaternion_at(problem, 0, placeholder));
+    if (placeholder == "q2") return given_quaternion(quaternion_at(problem, 1, placeholder));
+    if (placeholder == "a" || placeholder == "real") return ex::num(scalar_at(problem, 0, placeholder));
+    if (placeholder == "b") return ex::num(scalar_at(problem, 1, placeholder));
+    if (placeholder == "v") {
+        if (!problem.vector) missing(placeholder);
+        return solvers::vector_literal(*problem.vector);
+    }
+    if (placeholder == "axis") {
+        if (!problem.axis) missing(placeholder);
+        return solvers::vector_literal(*problem.axis);
+    }
+    if (placeholder == "angle") {
+        if (!problem.angle) missing(placeholder);
+        return solvers::degrees_of(*problem.angle);
+    }
+    throw std::logic_error("unknown prompt placeholder {" + std::string(placeholder) + "}");
+}
+
+std::string render_prompt(const Exercise& exercise, PromptSyntax syntax, const PrintOptions& options) {
+    const std::string_view wording = prompt_template(exercise.problem.kind, exercise.prompt);
+    std::string out;
+    std::size_t pos = 0;
+    // content_catalog has checked that braces pair up and name known placeholders.
+    while (pos < wording.size()) {
+        const std::size_t open = wording.find('{', pos);
+        out += words(wording.substr(pos, open == std::string_view::npos ? std::string_view::npos : open - pos), syntax);
+        if (open == std::string_view::npos) break;
+        const std::size_t close = wording.find('}', open);
+        if (close == std::string_view::npos) throw std::logic_error("prompt: '{' without '}' in \"" + std::string(wording) + "\"");
+        out += math(prompt_operand(exercise.problem, wording.substr(open + 1, close - open - 1)), syntax, options);
+        pos = close + 1;
+    }
+    return out;
+}
+
+} // namespace qtutor

@@ -1,0 +1,203 @@
+// The real content/sections.json: it parses, covers the chapter, its prompts
+// name the right operands, it agrees with the core tests' mirror, and bad
+// content is rejected with a precise message.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "qtutor/content/content.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/catalog/content_catalog.hpp"
+#include "support/generator_spec_fixture.hpp"
+
+namespace qtutor {
+namespace {
+
+using Names = std::set<std::string>;
+
+// What the prompts of each kind must name, written out here independently of
+// placeholders_for (rotate has two forms).
+std::vector<Names> expected_placeholders(Kind kind) {
+    switch (kind) {
+        case Kind::Dot:
+        case Kind::Add:
+        case Kind::Product:
+        case Kind::Angle: return {{"q1", "q2"}};
+        case Kind::Combine: return {{"a", "b", "q1", "q2"}};
+        case Kind::FromParts: return {{"real", "v"}};
+        case Kind::Vector: return {{"v"}};
+        case Kind::Rotation:
+        case Kind::Exp:
+        case Kind::Rodrigues: return {{"axis", "angle"}};
+        case Kind::Rotate: return {{"q", "v"}, {"axis", "angle", "v"}};
+        default: return {{"q"}};
+    }
+}
+
+Names names_in(std::string_view prompt) {
+    Names names;
+    for (const auto name : prompt_placeholders(prompt)) names.emplace(name);
+    return names;
+}
+
+TEST(ContentCatalog, ParsesAndHasTheFourteenSectionsInOrder) {
+    const GeneratorSpec& spec = generator_spec();
+    std::vector<std::string> slugs;
+    std::vector<std::string> chapters;
+    for (const auto& s : spec.sections) {
+        slugs.push_back(s.slug);
+        chapters.push_back(s.chapter);
+        EXPECT_FALSE(s.title.empty()) << s.slug;
+        EXPECT_FALSE(s.rule.text.empty() || s.rule.latex.empty() || s.rule.ascii.empty()) << s.slug;
+    }
+    EXPECT_EQ(slugs, (std::vector<std::string>{"parts", "norm", "normalize", "conjugate", "inverse", "dot", "sums",
+                                               "product", "rotation", "angle", "exponential", "vector", "rotate",
+                                               "matrix"}));
+    EXPECT_EQ(chapters, (std::vector<std::string>{"1", "2", "2", "3", "4", "5.a", "5.b", "5.c", "6", "7", "8", "9.a",
+                                                  "9.b", "10"}));
+}
+
+TEST(ContentCatalog, EveryKindIsInExactlyOneSection) {
+    for (const KindInfo& info : all_kinds()) {
+        int sections = 0;
+        for (const auto& s : generator_spec().sections) sections += s.find_kind(info.kind) != nullptr ? 1 : 0;
+        EXPECT_EQ(sections, 1) << info.name;
+    }
+    EXPECT_EQ(section_of(Kind::Rodrigues).slug, "matrix");
+    EXPECT_EQ(section_of(Kind::Combine).slug, "sums");
+    EXPECT_EQ(section_of(Kind::Length).slug, "norm");
+}
+
+TEST(ContentCatalog, EveryPromptNamesExactlyTheOperandsOfItsKind) {
+    const std::set<std::string> valid{"q", "q1", "q2", "a", "b", "real", "v", "axis", "angle"};
+    for (const KindInfo& info : all_kinds()) {
+        const int count = prompt_count(info.kind);
+        const auto forms = expected_placeholders(info.kind);
+        EXPECT_GE(count, 3 * static_cast<int>(forms.size())) << info.name;
+        std::set<Names> seen;
+        for (int i = 0; i < count; ++i) {
+            const std::string_view prompt = prompt_template(info.kind, i);
+            const Names names = names_in(prompt);
+            for (const auto& name : names) EXPECT_TRUE(valid.contains(name)) << name << " in " << prompt;
+            EXPECT_TRUE(std::find(forms.begin(), forms.end(), names) != forms.end()) << info.name << ": " << prompt;
+            seen.insert(names);
+            // The form recorded for the generator matches the placeholders.
+            const KindSpec& spec = *section_of(info.kind).find_kind(info.kind);
+            const OperandForm form = spec.prompt_forms[static_cast<std::size_t>(i)];
+            EXPECT_EQ((names == Names{"axis", "angle", "v"}), form == OperandForm::AxisAngle) << prompt;
+        }
+        EXPECT_EQ(seen.size(), forms.size()) << info.name << " lacks prompts for one of its forms";
+    }
+    EXPECT_EQ(prompt_template(Kind::Norm, 0), "Calculate the norm N(q) of the quaternion q = {q}.");
+    EXPECT_THROW(prompt_template(Kind::Norm, 99), std::out_of_range);
+    EXPECT_THROW(prompt_template(Kind::Norm, -1), std::out_of_range);
+}
+
+TEST(ContentCatalog, RulesCarryTheChaptersSlipsCorrected) {
+    EXPECT_NE(section("inverse").rule.text.find("q⁻¹ = q̃/N(q)"), std::string::npos);
+    EXPECT_NE(section("rotation").rule.text.find("q q̃ = [N(q), 0, 0, 0]"), std::string::npos);
+    EXPECT_NE(section("exponential").rule.text.find("2.71828"), std::string::npos);
+    EXPECT_NE(section("rotate").rule.latex.find("\\tilde{q}"), std::string::npos);
+    EXPECT_EQ(section("product").chapter, "5.c");
+    EXPECT_THROW(section("quaternions"), Error);
+}
+
+TEST(ContentCatalog, AgreesWithTheMirrorTheCoreTestsUse) {
+    const GeneratorSpec& real = generator_spec();
+    const GeneratorSpec mirror = testing::sections_json_spec();
+    for (const Difficulty d : all_difficulties) {
+        EXPECT_EQ(real.range(d), mirror.range(d)) << difficulty_name(d);
+    }
+    ASSERT_EQ(real.sections.size(), mirror.sections.size());
+    for (std::size_t i = 0; i < real.sections.size(); ++i) {
+        EXPECT_EQ(real.sections[i].slug, mirror.sections[i].slug);
+        EXPECT_EQ(real.sections[i].chapter, mirror.sections[i].chapter);
+        EXPECT_EQ(real.sections[i].kinds, mirror.sections[i].kinds) << real.sections[i].slug;
+    }
+}
+
+TEST(ContentCatalog, GeneratesFromTheRealSpec) {
+    std::vector<std::string> all;
+    for (const auto& s : generator_spec().sections) all.push_back(s.slug);
+    for (const Difficulty d : all_difficulties) {
+        const auto exercises = generate_exercises(all, 3, d, generator_spec(), 42);
+        ASSERT_EQ(exercises.size(), 14u * 3u);
+        for (const auto& e : exercises) {
+            const Names names = names_in(prompt_template(e.problem.kind, e.prompt));
+            EXPECT_EQ(names.contains("axis"), e.problem.axis.has_value()) << e.id;
+            EXPECT_EQ(names.contains("q"), e.problem.quaternions.size() == 1) << e.id;
+        }
+    }
+    EXPECT_EQ(resolve_sections({"product", "inverse"}, generator_spec()), (std::vector<std::string>{"product", "inverse"}));
+}
+
+TEST(ContentCatalog, PlaceholderParsing) {
+    EXPECT_EQ(prompt_placeholders("If q1 = {q1} and q2 = {q2}, find q1 q2."), (std::vector<std::string_view>{"q1", "q2"}));
+    EXPECT_TRUE(prompt_placeholders("no operands").empty());
+    EXPECT_THROW(prompt_placeholders("q = {q"), std::logic_error);
+    EXPECT_THROW(prompt_placeholders("q = q}"), std::logic_error);
+    EXPECT_THROW(prompt_placeholders("q = {}"), std::logic_error);
+    EXPECT_THROW(prompt_placeholders("q = {{q}}"), std::logic_error);
+    EXPECT_EQ(placeholders_for(Kind::Rotate, OperandForm::AxisAngle), (std::vector<std::string_view>{"angle", "axis", "v"}));
+    EXPECT_TRUE(placeholders_for(Kind::Norm, OperandForm::AxisAngle).empty());
+    EXPECT_EQ(placeholder_names().size(), 9u);
+}
+
+// Mutates the real file and expects parse_sections_content to reject it with a
+// message that contains `expected`.
+void expect_rejected(const std::function<void(nlohmann::json&)>& mutate, const std::string& expected) {
+    nlohmann::json json = nlohmann::json::parse(content::file("sections.json"));
+    mutate(json);
+    try {
+        parse_sections_content(json.dump());
+        ADD_FAILURE() << "accepted; expected: " << expected;
+    } catch (const std::logic_error& e) {
+        EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+}
+
+TEST(ContentCatalog, BadContentIsRejectedPrecisely) {
+    EXPECT_NO_THROW(parse_sections_content(content::file("sections.json")));
+    expect_rejected([](auto& j) { j["sections"][1]["exercises"][0]["kind"] = "nrom"; },
+                    "sections[1].exercises[0].kind: unknown kind \"nrom\"");
+    expect_rejected([](auto& j) { j["sections"][1]["exercises"][0]["prompts"][1] = "Find N(q) for q = {qq}."; },
+                    "sections[1].exercises[0].prompts[1]: unknown placeholder {qq}");
+    expect_rejected([](auto& j) { j["sections"][1]["exercises"][0]["prompts"][0] = "Find N(q) for q1 = {q1}."; },
+                    "a norm prompt must name exactly {q}, this one names {q1}");
+    expect_rejected([](auto& j) { j["sections"][13]["exercises"][0]["prompts"][0] = "Find the matrix of q = {q."; },
+                    "sections[13].exercises[0].prompts[0]: '{' without '}'");
+    expect_rejected([](auto& j) { j["sections"][1]["exercises"][0]["prompts"] = nlohmann::json::array(); },
+                    "sections[1].exercises[0].prompts: must not be empty");
+    expect_rejected([](auto& j) { j["sections"][2]["exercises"].push_back(j["sections"][1]["exercises"][0]); },
+                    "kind \"norm\" is already in another section");
+    expect_rejected([](auto& j) { j["sections"][2]["slug"] = "norm"; }, "slug \"norm\" appears twice");
+    expect_rejected([](auto& j) { j["sections"][2]["slug"] = "length"; }, "is the name of a kind of another section");
+    expect_rejected([](auto& j) { j["sections"][0].erase("rule"); }, "sections[0]: missing key \"rule\"");
+    expect_rejected([](auto& j) { j["difficulties"]["easy"]["components"]["maximum"] = 3; },
+                    "difficulties.easy.components: unknown key \"maximum\"");
+    expect_rejected([](auto& j) { j["difficulties"]["easy"]["angles"]["degrees"][0] = 0; },
+                    "difficulties.easy.angles.degrees[0]: 0 is outside [1, 359]");
+    expect_rejected([](auto& j) { j["difficulties"]["easy"]["angles"]["avoid_exact"] = true; },
+                    "difficulties.easy.angles: no angle is left to draw");
+    expect_rejected([](auto& j) { j["difficulties"]["medium"]["axes"]["list"] = {{0, 0, 0}}; },
+                    "difficulties.medium.axes: give either \"list\" or \"max\"");
+    expect_rejected([](auto& j) { j["difficulties"]["easy"]["axes"]["list"][0] = {0, 0, 0}; },
+                    "difficulties.easy.axes.list[0]: the zero vector is not an axis");
+    expect_rejected([](auto& j) { j["difficulties"]["hard"]["components"]["roots"]["radicands"][0] = 8; },
+                    "8 is not square-free");
+    expect_rejected([](auto& j) { j["difficulties"]["easy"]["perfect_square_norm"][0] = "dot"; },
+                    "only length, normalize and inverse can ask for a perfect-square N(q)");
+    expect_rejected([](auto& j) { j["difficulties"].erase("hard"); }, "difficulties: missing key \"hard\"");
+    EXPECT_THROW(parse_sections_content("{ not json"), std::logic_error);
+}
+
+} // namespace
+} // namespace qtutor
