@@ -40,6 +40,14 @@ Solution solved(const std::string& kind, const std::vector<std::string>& operand
     return solve(read_problem(*kind_from_name(kind), operands));
 }
 
+// The operands of a usage example: "(1,0,0) 90 (0,1,2)" → {"(1,0,0)", "90", "(0,1,2)"}.
+std::vector<std::string> operands_of(std::string_view example) {
+    std::istringstream in{std::string(example)};
+    std::vector<std::string> out;
+    for (std::string w; in >> w;) out.push_back(w);
+    return out;
+}
+
 Eigen::Vector3d eigen(const Vec3& v) { return {v.x.to_double(), v.y.to_double(), v.z.to_double()}; }
 
 // The rotation of a problem, computed afresh with Eigen from its operands (not from the solver).
@@ -126,11 +134,15 @@ TEST(RotationPicture, NumbersAreLocaleFreeAndShort) {
 }
 
 TEST(RotationPicture, OnlyRotationKindsHaveOne) {
-    EXPECT_FALSE(rotation_picture(solved("product", {"[2,1,0,1]", "[3,1,2,1]"})));
-    EXPECT_FALSE(rotation_picture(solved("vector", {"(1,2,3)"})));
-    for (const char* kind : {"rotation", "rotate", "matrix", "rodrigues", "exp"}) {
-        EXPECT_TRUE(has_rotation_picture(*kind_from_name(kind))) << kind;
+    const std::set<std::string_view> pictured{"rotation", "rotate", "matrix", "rodrigues", "exp"};
+    for (const KindInfo& info : all_kinds()) {
+        SCOPED_TRACE(std::string(info.name));
+        const bool has_picture = pictured.count(info.name) == 1;
+        EXPECT_EQ(info.picture == Picture::Rotation, has_picture);
+        // The example of --help; rotate's is by an axis and an angle, by q below.
+        EXPECT_EQ(rotation_picture(solved(std::string(info.name), operands_of(info.example))).has_value(), has_picture);
     }
+    EXPECT_TRUE(rotation_picture(solved("rotate", {"[sqrt(2)/2,sqrt(2)/2,0,0]", "(0,1,2)"})));
 }
 
 // The check of issue 6.3: the head of "after" is where the rotation puts the vector.
@@ -367,7 +379,7 @@ TEST(AnswerKeyPictures, LatexAndMarkdownKeysHaveThem) {
     const SheetVariant variant = make_variant(Difficulty::Medium, 5, 2, std::nullopt, {"norm", "rotation", "rotate", "matrix"});
     const TemplateSet templates = TemplateSet::built_in();
     const int rotations = static_cast<int>(std::count_if(variant.items.begin(), variant.items.end(), [](const auto& i) {
-        return has_rotation_picture(i.solution.problem.kind);
+        return kind_info(i.solution.problem.kind).picture == Picture::Rotation;
     }));
     ASSERT_EQ(rotations, 6);
     const std::string tex = render_answer_key(sample_header(), variant, DocumentFormat::Latex, templates);

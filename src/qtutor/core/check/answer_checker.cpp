@@ -141,7 +141,8 @@ bool all_equal(const std::vector<Comparison>& c, std::size_t expected_size) {
     return c.size() == expected_size && std::all_of(c.begin(), c.end(), [](const Comparison& x) { return x.equal; });
 }
 
-bool is_rotation_kind(Kind kind) { return kind == Kind::Rotation || kind == Kind::Exp; }
+// q and −q are the same rotation: the kind's default policy accepts −q.
+bool negation_is_same_answer(Kind kind) { return kind_info(kind).negated == NegatedAnswer::SameRotation; }
 
 CheckResult invalid(const InvalidAnswer& a) {
     CheckResult r;
@@ -165,7 +166,7 @@ void add_note(CheckResult& r, std::string_view note) {
 
 CheckPolicy default_check_policy(Kind kind) {
     CheckPolicy policy;
-    policy.accept_negated = is_rotation_kind(kind);
+    policy.accept_negated = negation_is_same_answer(kind);
     return policy;
 }
 
@@ -253,7 +254,7 @@ CheckResult check_answer_with(const Problem& problem, const Answer& expected, st
             add_note(result, "negated_rotation");
             return result;
         }
-        if (is_rotation_kind(problem.kind)) add_note(result, "negated_rotation_refused");
+        if (negation_is_same_answer(problem.kind)) add_note(result, "negated_rotation_refused");
     }
 
     result.components = components_of(shape, direct);

@@ -39,12 +39,12 @@ struct CheckPolicy {
     int significant_figures = 3;
     double absolute_tolerance = 0;
     // Accept −q for a quaternion answer, with the note "negated_rotation": q and −q
-    // are the same rotation (for the rotation and exp kinds).
+    // are the same rotation (for the kinds of NegatedAnswer::SameRotation: rotation, exp).
     bool accept_negated = false;
 };
 
 // The policy a key should use by default for a kind: 3 significant figures, no
-// absolute tolerance, −q accepted for the rotation and exp kinds.
+// absolute tolerance, −q accepted for the kinds of NegatedAnswer::SameRotation.
 CheckPolicy default_check_policy(Kind kind);
 
 enum class Verdict { Correct, PartiallyCorrect, Incorrect, Invalid };

@@ -214,7 +214,7 @@ std::span<const std::string_view> all_mistake_keys() { return keys; }
 std::vector<Mistake> common_mistakes(const Problem& p) { return common_mistakes(p, solve(p).answer); }
 
 std::vector<Mistake> common_mistakes(const Problem& p, const Answer& right) {
-    const bool rotation = p.kind == Kind::Rotation || p.kind == Kind::Exp;
+    const bool rotation = kind_info(p.kind).negated == NegatedAnswer::SameRotation;
     Collector c(right.values, right.shape, rotation);
     const auto& qs = p.quaternions;
     switch (p.kind) {

@@ -1,7 +1,5 @@
 #include "qtutor/core/input/problem_reader.hpp"
 
-#include <array>
-#include <stdexcept>
 #include <string_view>
 
 #include "qtutor/core/base/errors.hpp"
@@ -10,35 +8,6 @@
 namespace qtutor {
 
 namespace {
-
-// Where an operand goes in the Problem (problem.hpp lists the fields per kind).
-enum class Field { Quaternions, Scalars, Axis, Angle, Vector };
-
-struct OperandName {
-    std::string_view name; // as in kind.hpp's usage strings
-    Operand type;
-    Field field;
-};
-
-constexpr std::array<OperandName, 9> operand_names{{
-    {"Q", Operand::Quaternion, Field::Quaternions},
-    {"Q1", Operand::Quaternion, Field::Quaternions},
-    {"Q2", Operand::Quaternion, Field::Quaternions},
-    {"A", Operand::Scalar, Field::Scalars},
-    {"B", Operand::Scalar, Field::Scalars},
-    {"REAL", Operand::Scalar, Field::Scalars},
-    {"AXIS", Operand::Vector, Field::Axis},
-    {"ANGLE", Operand::Angle, Field::Angle},
-    {"VECTOR", Operand::Vector, Field::Vector},
-}};
-
-const OperandName& operand_name(std::string_view name) {
-    for (const auto& o : operand_names) {
-        if (o.name == name) return o;
-    }
-    throw std::logic_error("read_problem: unknown operand name in a usage string: " + std::string(name));
-}
-
 
 std::string count_phrase(std::size_t count) { return std::to_string(count) + (count == 1 ? " operand" : " operands"); }
 
@@ -70,7 +39,7 @@ void read_operand(Problem& problem, const OperandName& operand, const std::strin
         problem.angle = parse_angle(text);
         return;
     case Operand::Vector:
-        (operand.field == Field::Axis ? problem.axis : problem.vector) = parse_vector(text);
+        (operand.field == OperandField::Axis ? problem.axis : problem.vector) = parse_vector(text);
         return;
     }
 }
@@ -89,7 +58,7 @@ Problem read_problem(Kind kind, const std::vector<std::string>& operands) {
     Problem problem;
     problem.kind = kind;
     for (std::size_t i = 0; i < operands.size(); ++i) {
-        const OperandName& operand = operand_name((*form)[i]);
+        const OperandName& operand = operand_named((*form)[i]);
         try {
             read_operand(problem, operand, operands[i]);
         } catch (const InputError& e) {

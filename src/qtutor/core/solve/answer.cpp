@@ -46,14 +46,9 @@ Expr given_angle(const Angle& angle) { return named(names::theta(), degrees_of(a
 
 void refuse_zero_quaternion(const Quaternion& q, Kind kind, std::string_view operand) {
     if (!q.is_zero()) return;
-    switch (kind) {
-        case Kind::Normalize: throw MathError("the zero quaternion cannot be normalized: N(q) = 0");
-        case Kind::Inverse: throw MathError("the zero quaternion has no inverse: N(q) = 0");
-        case Kind::Angle: throw MathError("the angle is undefined for the zero quaternion q" + std::string(operand));
-        case Kind::Rotate: throw MathError("the zero quaternion is not a rotation");
-        case Kind::Matrix: throw MathError("the zero quaternion has no rotation matrix");
-        default: throw std::logic_error("refuse_zero_quaternion: the kind takes the zero quaternion");
-    }
+    const std::string_view message = kind_info(kind).zero_quaternion;
+    if (message.empty()) throw std::logic_error("refuse_zero_quaternion: the kind takes the zero quaternion");
+    throw MathError(std::string(message) + std::string(operand));
 }
 
 Step step(std::string phrase, Expr math, std::vector<Step> substeps) {

@@ -31,9 +31,10 @@ Expr given_angle(const Angle& angle);
 // The angle as a Degrees node: 90°.
 Expr degrees_of(const Angle& angle);
 
-// Throws the kind's MathError when q is the zero quaternion, which normalize,
-// inverse, angle, rotate and matrix cannot take; `operand` names angle's q1 or
-// q2 ("1", "2"). One message per kind, for the solvers and solve_answer alike.
+// Throws the kind's MathError (KindInfo::zero_quaternion, then `operand`, which
+// names angle's q1 or q2: "1", "2") when q is the zero quaternion, which normalize,
+// inverse, angle, rotate and matrix cannot take; one message per kind, for the
+// solvers and solve_answer alike.
 void refuse_zero_quaternion(const Quaternion& q, Kind kind, std::string_view operand = {});
 
 // A Step, written in one line.

@@ -170,7 +170,8 @@ void axis_angle_given(const Problem& p, Turn& turn) {
 
 Spelled words(std::string w) { return {w, w}; }
 
-// The caption's pieces for a turned basis vector e⃗ of kind rotation, exp, matrix, rodrigues.
+// The caption's pieces for a turned basis vector e⃗: its image by the answer
+// quaternion (rotation, exp) or the answer matrix's column (matrix, rodrigues).
 void sample_vector(const Solution& s, Turn& turn, int k) {
     const Expr e = arrow(basis_name(k));
     const Expr e_after = arrow(basis_name(k), "'");
@@ -178,7 +179,7 @@ void sample_vector(const Solution& s, Turn& turn, int k) {
     turn.after_name = spell(e_after);
     turn.before = to_point(basis(k));
     const Spelled e_value = spell(ex::equals({e, ex::vector({ex::num(basis(k).x), ex::num(basis(k).y), ex::num(basis(k).z)})}));
-    const bool by_matrix = s.problem.kind == Kind::Matrix || s.problem.kind == Kind::Rodrigues;
+    const bool by_matrix = s.answer.shape == AnswerShape::Matrix;
     Vec3 image;
     Expr how;
     if (by_matrix) {
@@ -190,53 +191,52 @@ void sample_vector(const Solution& s, Turn& turn, int k) {
     }
     turn.after = to_point(image);
     const std::string column = by_matrix ? std::string(", the ") + column_word(k) + " column of R." : ".";
-    if (s.problem.kind == Kind::Matrix) {
-        turn.caption = {words("R turns "), e_value, words(" about the axis of q by "), turn.angle, words(" to "),
-                        spell(how), words(column)};
+    const Spelled turner = words(by_matrix ? "R turns " : "The rotation q turns ");
+    if (!s.problem.quaternions.empty()) {
+        turn.caption = {turner, e_value, words(" about the axis of q by "), turn.angle, words(" to "), spell(how),
+                        words(column)};
     } else {
-        turn.caption = {words(by_matrix ? "R turns " : "The rotation q turns "), e_value, words(" about "),
-                        turn.axis_name, words(" by "), turn.angle, words(" to "), spell(how), words(column)};
+        turn.caption = {turner, e_value, words(" about "), turn.axis_name, words(" by "), turn.angle, words(" to "),
+                        spell(how), words(column)};
     }
 }
 
+// The given vector u⃗ and the answer u⃗' (rotate).
+void given_vector(const Solution& s, Turn& turn) {
+    const Problem& p = s.problem;
+    if (!p.vector) throw std::logic_error("rotation_picture: a vector answer without a given vector");
+    turn.before = to_point(*p.vector);
+    turn.after = to_point(answer_vector(s.answer));
+    turn.before_name = spell(arrow("u"));
+    turn.after_name = spell(arrow("u", "'"));
+    if (p.quaternions.empty()) {
+        turn.caption = {words(""), turn.before_name, words(" turned about "), turn.axis_name, words(" by "),
+                        turn.angle, words(" gives "), turn.after_name, words(".")};
+    } else {
+        turn.caption = {words(""), turn.before_name, words(" turned by q ("), turn.angle,
+                        words(" about the direction of its vector part) gives "), turn.after_name, words(".")};
+    }
+}
+
+// What the picture turns, from the operands and the answer's shape alone: the
+// turn is the given quaternion's, or the given axis and angle; a vector answer is
+// the given vector turned, a quaternion or matrix answer turns the basis vector
+// least aligned with the axis.
 Turn turn_of(const Solution& s) {
     const Problem& p = s.problem;
     Turn turn;
-    switch (p.kind) {
-    case Kind::Rotate: {
-        if (!p.vector) throw std::logic_error("rotation_picture: rotate without a vector");
-        if (!p.quaternions.empty()) {
-            axis_angle_of(p.quaternions[0], turn);
-        } else {
-            axis_angle_given(p, turn);
-        }
-        turn.before = to_point(*p.vector);
-        turn.after = to_point(answer_vector(s.answer));
-        turn.before_name = spell(arrow("u"));
-        turn.after_name = spell(arrow("u", "'"));
-        if (p.quaternions.empty()) {
-            turn.caption = {words(""), turn.before_name, words(" turned about "), turn.axis_name, words(" by "),
-                            turn.angle, words(" gives "), turn.after_name, words(".")};
-        } else {
-            turn.caption = {words(""), turn.before_name, words(" turned by q ("), turn.angle,
-                            words(" about the direction of its vector part) gives "), turn.after_name, words(".")};
-        }
-        return turn;
-    }
-    case Kind::Matrix:
-        if (p.quaternions.empty()) throw std::logic_error("rotation_picture: matrix without a quaternion");
+    if (!p.quaternions.empty()) {
         axis_angle_of(p.quaternions[0], turn);
-        sample_vector(s, turn, least_aligned(turn.axis.value_or(Point3{0, 0, 1})));
-        return turn;
-    case Kind::Rotation:
-    case Kind::Exp:
-    case Kind::Rodrigues:
+    } else {
         axis_angle_given(p, turn);
-        sample_vector(s, turn, least_aligned(*turn.axis));
-        return turn;
+    }
+    switch (s.answer.shape) {
+    case AnswerShape::Vector: given_vector(s, turn); return turn;
+    case AnswerShape::Quaternion:
+    case AnswerShape::Matrix: sample_vector(s, turn, least_aligned(turn.axis.value_or(Point3{0, 0, 1}))); return turn;
     default: break;
     }
-    throw std::logic_error("rotation_picture: not a rotation kind");
+    throw std::logic_error("rotation_picture: the answer turns no vector");
 }
 
 // Where a label in direction `dir` from its point is anchored: the opposite side of its box.
@@ -524,13 +524,8 @@ Rgb role_colour(PictureRole role) {
     return {0, 0, 0};
 }
 
-bool has_rotation_picture(Kind kind) {
-    return kind == Kind::Rotation || kind == Kind::Rotate || kind == Kind::Matrix || kind == Kind::Rodrigues ||
-           kind == Kind::Exp;
-}
-
 std::optional<RotationPicture> rotation_picture(const Solution& solution) {
-    if (!has_rotation_picture(solution.problem.kind)) return std::nullopt;
+    if (kind_info(solution.problem.kind).picture != Picture::Rotation) return std::nullopt;
     return draw(turn_of(solution));
 }
 

@@ -9,7 +9,7 @@
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/core/model/solution.hpp"
 
-// The picture of a rotation (kinds rotation, rotate, matrix, rodrigues, exp):
+// The picture of a rotation (the kinds of Picture::Rotation: rotation, rotate, matrix, rodrigues, exp):
 // the x, y, z axes, the rotation axis, a vector before and after the turn and
 // the arc of the turn, in one fixed 3-D view. The geometry is made here once,
 // as neutral 2-D shapes; svg_picture and tikz_picture only write them out.
@@ -95,16 +95,15 @@ struct RotationPicture {
     PictureCaption caption;
 };
 
-// True for the kinds that have a picture: rotation, rotate, matrix, rodrigues, exp.
-bool has_rotation_picture(Kind kind);
-
-// The picture of a solved rotation problem, drawn from the solution's numbers
-// (converted to double only for drawing): for rotate the given vector u⃗ and
-// the solver's u⃗'; for the other kinds, which turn no vector of their own, the
-// basis vector i⃗, j⃗ or k⃗ least aligned with the axis and its image (a column
-// of the answer matrix for matrix and rodrigues, q[0, e⃗]q̃ with the answer q
-// for rotation and exp). Nothing for other kinds. Throws std::logic_error for a
-// solution whose answer does not have the kind's shape.
+// The picture of a solved problem of a kind with Picture::Rotation (kind.hpp),
+// drawn from the solution's numbers (converted to double only for drawing): the
+// turn of the given quaternion, or of the given axis and angle; for a vector
+// answer (rotate) the given vector u⃗ and the solver's u⃗'; for a quaternion or
+// matrix answer, which turns no vector of the problem's, the basis vector i⃗, j⃗
+// or k⃗ least aligned with the axis and its image (q[0, e⃗]q̃ with the answer q
+// for rotation and exp, a column of the answer matrix for matrix and rodrigues).
+// Nothing for kinds without a picture. Throws std::logic_error for a solution
+// whose operands or answer do not fit its kind.
 std::optional<RotationPicture> rotation_picture(const Solution& solution);
 
 // A coordinate as both writers print it: at most three decimals, no trailing

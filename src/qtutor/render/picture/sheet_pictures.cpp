@@ -65,7 +65,7 @@ std::vector<std::string> planned_picture_files(const std::vector<std::string>& s
         if (selection.kinds.empty()) continue;
         for (int index = 0; index < count_per_section; ++index) {
             const Kind kind = selection.kinds[static_cast<std::size_t>(index) % selection.kinds.size()];
-            if (has_rotation_picture(kind)) files.push_back(picture_path(selection.slug + "-" + std::to_string(index + 1)));
+            if (kind_info(kind).picture == Picture::Rotation) files.push_back(picture_path(selection.slug + "-" + std::to_string(index + 1)));
         }
     }
     return files;
