@@ -21,6 +21,11 @@ set(QTUTOR_CORE_MODEL_SOURCES
   model/kind.cpp
 )
 
+# The behaviour of each kind, one row per kind (kinds/kind_registry.hpp).
+set(QTUTOR_CORE_KINDS_SOURCES
+  kinds/kind_registry.cpp
+)
+
 set(QTUTOR_CORE_SOLVE_SOURCES
   solve/solve.cpp
   solve/angle_between.cpp
@@ -29,6 +34,7 @@ set(QTUTOR_CORE_SOLVE_SOURCES
   solve/dot.cpp
   solve/exponential.cpp
   solve/inverse.cpp
+  solve/kind_solvers.cpp
   solve/linear_combination.cpp
   solve/literals.cpp
   solve/norm.cpp
@@ -66,7 +72,7 @@ set(QTUTOR_CORE_PRACTICE_SOURCES
 )
 
 add_library(qtutor_core STATIC ${QTUTOR_CORE_BASE_SOURCES} ${QTUTOR_CORE_MATH_SOURCES} ${QTUTOR_CORE_MODEL_SOURCES}
-            ${QTUTOR_CORE_SOLVE_SOURCES} ${QTUTOR_CORE_INPUT_SOURCES} ${QTUTOR_CORE_GENERATE_SOURCES}
+            ${QTUTOR_CORE_KINDS_SOURCES} ${QTUTOR_CORE_SOLVE_SOURCES} ${QTUTOR_CORE_INPUT_SOURCES} ${QTUTOR_CORE_GENERATE_SOURCES}
             ${QTUTOR_CORE_CHECK_SOURCES} ${QTUTOR_CORE_PRACTICE_SOURCES})
 target_include_directories(qtutor_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_compile_features(qtutor_core PUBLIC cxx_std_20)

@@ -4,16 +4,20 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <string>
 
 #include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/check/kind_mistakes.hpp"
+#include "qtutor/core/kinds/kind_registry.hpp"
 #include "qtutor/core/math/matrix3.hpp"
 #include "qtutor/core/math/quaternion.hpp"
 #include "qtutor/core/math/rotation.hpp"
+#include "qtutor/core/solve/answer.hpp"
 #include "qtutor/core/solve/solve.hpp"
 #include "qtutor/core/math/trig.hpp"
 #include "qtutor/core/math/vec3.hpp"
 
-namespace qtutor {
+namespace qtutor::mistakes {
 
 namespace {
 
@@ -59,13 +63,7 @@ constexpr std::array<std::string_view, 39> keys{{
     "rodrigues.sin_cos_swapped",
 }};
 
-std::vector<Number> values_of(const Quaternion& q) { return {q.w, q.x, q.y, q.z}; }
-std::vector<Number> values_of(const Vec3& v) { return {v.x, v.y, v.z}; }
-std::vector<Number> values_of(const Matrix3& m) {
-    std::vector<Number> values;
-    for (const auto& row : m.rows) values.insert(values.end(), row.begin(), row.end());
-    return values;
-}
+using solvers::values_of;
 
 bool same_values(const std::vector<Number>& a, const std::vector<Number>& b) {
     if (a.size() != b.size()) return false;
@@ -110,47 +108,124 @@ Vec3 sandwich(const Quaternion& left, const Vec3& u, const Quaternion& right) {
     return (left * Quaternion::pure(u) * right).vector();
 }
 
-class Collector {
-public:
-    Collector(std::vector<Number> right, AnswerShape shape, bool rotation)
-        : m_right(std::move(right)), m_shape(shape), m_rotation(rotation) {}
+// The rotation of rotate: the given quaternion (normalized), or that of the axis and angle.
+Quaternion rotation_of(const Problem& p) {
+    if (!p.quaternions.empty()) return unit_of(p.quaternions[0]);
+    return rotation_quaternion(p.axis.value(), p.angle.value());
+}
 
-    // Adds the mistake of `key` computed by `compute`, unless it cannot be told apart
-    // from the right answer or an earlier mistake, or its computation fails.
-    void add(std::string_view key, const std::function<std::vector<Number>()>& compute) {
-        add(key, m_shape, compute);
+void transposed_mistake(Collector& c, const Matrix3& right, const std::string& prefix) {
+    c.add(prefix + ".transposed", [&] { return values_of(transpose(right)); });
+}
+
+} // namespace
+
+void Collector::add(std::string_view key, const std::function<std::vector<Number>()>& compute) {
+    add(key, m_shape, compute);
+}
+
+void Collector::add(std::string_view key, AnswerShape shape, const std::function<std::vector<Number>()>& compute) {
+    std::vector<Number> values;
+    try {
+        values = compute();
+        for (const auto& v : values) (void)v.sign(); // where huge exact numbers overflow
+    } catch (const Error&) {
+        return;
     }
-
-    void add(std::string_view key, AnswerShape shape, const std::function<std::vector<Number>()>& compute) {
-        std::vector<Number> values;
-        try {
-            values = compute();
-            for (const auto& v : values) (void)v.sign(); // where huge exact numbers overflow
-        } catch (const Error&) {
-            return;
-        }
-        if (shape == m_shape && indistinguishable(values, m_right)) return;
-        for (const auto& m : m_mistakes) {
-            if (m.shape == shape && indistinguishable(values, m.values)) return;
-        }
-        m_mistakes.push_back(Mistake{std::string(key), shape, std::move(values)});
+    if (shape == m_shape && indistinguishable(values, m_right)) return;
+    for (const auto& m : m_mistakes) {
+        if (m.shape == shape && indistinguishable(values, m.values)) return;
     }
+    m_mistakes.push_back(Mistake{std::string(key), shape, std::move(values)});
+}
 
-    std::vector<Mistake> take() { return std::move(m_mistakes); }
+bool Collector::indistinguishable(const std::vector<Number>& a, const std::vector<Number>& b) const {
+    return same_values(a, b) || (m_rotation && same_values(a, negated(b)));
+}
 
-private:
-    // For a rotation q and −q are the same answer.
-    bool indistinguishable(const std::vector<Number>& a, const std::vector<Number>& b) const {
-        return same_values(a, b) || (m_rotation && same_values(a, negated(b)));
-    }
+void parts_mistakes(Collector& c, const Problem& p) {
+    const Quaternion& q = p.quaternions.at(0);
+    c.add("parts.scalar_last", [&] { return std::vector<Number>{q.z, q.w, q.x, q.y}; });
+}
 
-    std::vector<Number> m_right;
-    AnswerShape m_shape;
-    bool m_rotation;
-    std::vector<Mistake> m_mistakes;
-};
+void from_parts_mistakes(Collector& c, const Problem& p) {
+    const Number& r = p.scalars.at(0);
+    const Vec3& v = p.vector.value();
+    c.add("from_parts.scalar_last", [&] { return std::vector<Number>{v.x, v.y, v.z, r}; });
+}
 
-void rotation_mistakes(Collector& c, const Vec3& axis, const Angle& angle) {
+void norm_mistakes(Collector& c, const Problem& p) {
+    const Quaternion& q = p.quaternions.at(0);
+    c.add("norm.is_length", [&] { return std::vector<Number>{length(q)}; });
+    c.add("norm.negative_squares", [&] { return std::vector<Number>{signed_squares(q)}; });
+}
+
+void length_mistakes(Collector& c, const Problem& p) {
+    const Quaternion& q = p.quaternions.at(0);
+    c.add("length.is_norm", [&] { return std::vector<Number>{norm_squared(q)}; });
+    c.add("length.negative_squares", [&] { return std::vector<Number>{signed_squares(q).sqrt()}; });
+}
+
+void normalize_mistakes(Collector& c, const Problem& p) {
+    const Quaternion& q = p.quaternions.at(0);
+    c.add("normalize.divide_by_norm", [&] { return values_of(q / norm_squared(q)); });
+}
+
+void conjugate_mistakes(Collector& c, const Problem& p) {
+    const Quaternion& q = p.quaternions.at(0);
+    c.add("conjugate.real_negated", [&] { return values_of(-q); });
+}
+
+void inverse_mistakes(Collector& c, const Problem& p) {
+    const Quaternion& q = p.quaternions.at(0);
+    c.add("inverse.no_conjugate", [&] { return values_of(q / norm_squared(q)); });
+    c.add("inverse.divide_by_length", [&] { return values_of(conjugate(q) / length(q)); });
+    c.add("inverse.real_negated", [&] { return values_of(-q / norm_squared(q)); });
+    c.add("inverse.no_divide", [&] { return values_of(conjugate(q)); });
+}
+
+void dot_mistakes(Collector& c, const Problem& p) {
+    const Quaternion& q1 = p.quaternions.at(0);
+    const Quaternion& q2 = p.quaternions.at(1);
+    c.add("dot.as_product", AnswerShape::Quaternion, [&] { return values_of(q1 * q2); });
+    c.add("dot.as_product", [&] { return std::vector<Number>{(q1 * q2).w}; });
+    c.add("dot.vector_only", [&] { return std::vector<Number>{dot(q1.vector(), q2.vector())}; });
+}
+
+void add_mistakes(Collector& c, const Problem& p) {
+    const Quaternion& q1 = p.quaternions.at(0);
+    const Quaternion& q2 = p.quaternions.at(1);
+    c.add("add.difference", [&] { return values_of(q1 - q2); });
+}
+
+void combine_mistakes(Collector& c, const Problem& p) {
+    const Number& a = p.scalars.at(0);
+    const Number& b = p.scalars.at(1);
+    const Quaternion& q1 = p.quaternions.at(0);
+    const Quaternion& q2 = p.quaternions.at(1);
+    c.add("combine.sign_slip", [&] { return values_of(a * q1 - b * q2); });
+}
+
+void product_mistakes(Collector& c, const Problem& p) {
+    const Quaternion& q1 = p.quaternions.at(0);
+    const Quaternion& q2 = p.quaternions.at(1);
+    const Vec3 v1 = q1.vector();
+    const Vec3 v2 = q2.vector();
+    const Vec3 scaled = q1.w * v2 + q2.w * v1;
+    const Vec3 cr = cross(v1, v2);
+    c.add("product.order", [&] { return values_of(q2 * q1); });
+    c.add("product.no_cross", [&] { return values_of(Quaternion::from_parts(q1.w * q2.w - dot(v1, v2), scaled)); });
+    c.add("product.j_cofactor_sign", [&] {
+        return values_of(Quaternion::from_parts(q1.w * q2.w - dot(v1, v2), scaled + Vec3{cr.x, -cr.y, cr.z}));
+    });
+    c.add("product.dot_plus", [&] { return values_of(Quaternion::from_parts(q1.w * q2.w + dot(v1, v2), scaled + cr)); });
+    c.add("product.componentwise",
+          [&] { return values_of(Quaternion{q1.w * q2.w, q1.x * q2.x, q1.y * q2.y, q1.z * q2.z}); });
+}
+
+void rotation_mistakes(Collector& c, const Problem& p) {
+    const Vec3& axis = p.axis.value();
+    const Angle& angle = p.angle.value();
     const Vec3 unit = normalized(axis);
     const Angle half = angle.half();
     c.add("rotation.full_angle", [&] { return values_of(half_angle_quaternion(cos_of(angle), sin_of(angle), unit)); });
@@ -160,14 +235,25 @@ void rotation_mistakes(Collector& c, const Vec3& axis, const Angle& angle) {
           [&] { return values_of(half_angle_quaternion(cos_as_radians(half), sin_as_radians(half), unit)); });
 }
 
+void angle_mistakes(Collector& c, const Problem& p) {
+    const Quaternion& q1 = p.quaternions.at(0);
+    const Quaternion& q2 = p.quaternions.at(1);
+    const Number d = dot(unit_of(q1), unit_of(q2));
+    c.add("angle.no_acos", [&] { return std::vector<Number>{d}; });
+    c.add("angle.radians", [&] {
+        return std::vector<Number>{Number::approximate(acos_of(d).degrees.to_double() * std::numbers::pi / 180.0)};
+    });
+    c.add("angle.not_normalized", [&] { return std::vector<Number>{acos_of(dot(q1, q2)).degrees}; });
+}
+
+void vector_mistakes(Collector& c, const Problem& p) {
+    const Vec3& v = p.vector.value();
+    c.add("vector.zero_last", [&] { return std::vector<Number>{v.x, v.y, v.z, Number(0)}; });
+}
+
 void rotate_mistakes(Collector& c, const Problem& p) {
     const Vec3& u = p.vector.value();
-    Quaternion q;
-    if (!p.quaternions.empty()) {
-        q = unit_of(p.quaternions[0]);
-    } else {
-        q = rotation_quaternion(p.axis.value(), p.angle.value());
-    }
+    const Quaternion q = rotation_of(p);
     const Quaternion qt = conjugate(q);
     c.add("rotate.conjugate_first", [&] { return values_of(sandwich(qt, u, q)); });
     c.add("rotate.no_conjugate", [&] { return values_of(sandwich(q, u, q)); });
@@ -188,139 +274,37 @@ void rotate_mistakes(Collector& c, const Problem& p) {
           [&] { return rotate_by(half_angle_quaternion(cos_as_radians(half), sin_as_radians(half), unit)); });
 }
 
-void product_mistakes(Collector& c, const Quaternion& q1, const Quaternion& q2) {
-    const Vec3 v1 = q1.vector();
-    const Vec3 v2 = q2.vector();
-    const Vec3 scaled = q1.w * v2 + q2.w * v1;
-    const Vec3 cr = cross(v1, v2);
-    c.add("product.order", [&] { return values_of(q2 * q1); });
-    c.add("product.no_cross", [&] { return values_of(Quaternion::from_parts(q1.w * q2.w - dot(v1, v2), scaled)); });
-    c.add("product.j_cofactor_sign", [&] {
-        return values_of(Quaternion::from_parts(q1.w * q2.w - dot(v1, v2), scaled + Vec3{cr.x, -cr.y, cr.z}));
-    });
-    c.add("product.dot_plus", [&] { return values_of(Quaternion::from_parts(q1.w * q2.w + dot(v1, v2), scaled + cr)); });
-    c.add("product.componentwise",
-          [&] { return values_of(Quaternion{q1.w * q2.w, q1.x * q2.x, q1.y * q2.y, q1.z * q2.z}); });
+void matrix_mistakes(Collector& c, const Problem& p) {
+    const Quaternion& q = p.quaternions.at(0);
+    transposed_mistake(c, rotation_matrix(unit_of(q)), "matrix");
+    c.add("matrix.not_normalized", [&] { return values_of(rotation_matrix(q)); });
 }
 
-void matrix_mistakes(Collector& c, const Matrix3& right, const std::string& prefix) {
-    c.add(prefix + ".transposed", [&] { return values_of(transpose(right)); });
+void rodrigues_mistakes(Collector& c, const Problem& p) {
+    const Vec3& axis = p.axis.value();
+    const Angle& angle = p.angle.value();
+    const Vec3 unit = normalized(axis);
+    const Angle half = angle.half();
+    transposed_mistake(c, rodrigues_matrix(axis, angle), "rodrigues");
+    c.add("rodrigues.axis_not_normalized", [&] { return values_of(rodrigues_with(axis, sin_of(angle), cos_of(angle))); });
+    c.add("rodrigues.half_angle", [&] { return values_of(rodrigues_with(unit, sin_of(half), cos_of(half))); });
+    c.add("rodrigues.degrees_as_radians",
+          [&] { return values_of(rodrigues_with(unit, sin_as_radians(angle), cos_as_radians(angle))); });
+    c.add("rodrigues.sin_cos_swapped", [&] { return values_of(rodrigues_with(unit, cos_of(angle), sin_of(angle))); });
 }
 
-} // namespace
+} // namespace qtutor::mistakes
 
-std::span<const std::string_view> all_mistake_keys() { return keys; }
+namespace qtutor {
+
+std::span<const std::string_view> all_mistake_keys() { return mistakes::keys; }
 
 std::vector<Mistake> common_mistakes(const Problem& p) { return common_mistakes(p, solve(p).answer); }
 
 std::vector<Mistake> common_mistakes(const Problem& p, const Answer& right) {
     const bool rotation = kind_info(p.kind).negated == NegatedAnswer::SameRotation;
-    Collector c(right.values, right.shape, rotation);
-    const auto& qs = p.quaternions;
-    switch (p.kind) {
-    case Kind::Parts: {
-        const Quaternion& q = qs.at(0);
-        c.add("parts.scalar_last", [&] { return std::vector<Number>{q.z, q.w, q.x, q.y}; });
-        break;
-    }
-    case Kind::FromParts: {
-        const Number& r = p.scalars.at(0);
-        const Vec3& v = p.vector.value();
-        c.add("from_parts.scalar_last", [&] { return std::vector<Number>{v.x, v.y, v.z, r}; });
-        break;
-    }
-    case Kind::Norm: {
-        const Quaternion& q = qs.at(0);
-        c.add("norm.is_length", [&] { return std::vector<Number>{length(q)}; });
-        c.add("norm.negative_squares", [&] { return std::vector<Number>{signed_squares(q)}; });
-        break;
-    }
-    case Kind::Length: {
-        const Quaternion& q = qs.at(0);
-        c.add("length.is_norm", [&] { return std::vector<Number>{norm_squared(q)}; });
-        c.add("length.negative_squares", [&] { return std::vector<Number>{signed_squares(q).sqrt()}; });
-        break;
-    }
-    case Kind::Normalize: {
-        const Quaternion& q = qs.at(0);
-        c.add("normalize.divide_by_norm", [&] { return values_of(q / norm_squared(q)); });
-        break;
-    }
-    case Kind::Conjugate: {
-        const Quaternion& q = qs.at(0);
-        c.add("conjugate.real_negated", [&] { return values_of(-q); });
-        break;
-    }
-    case Kind::Inverse: {
-        const Quaternion& q = qs.at(0);
-        c.add("inverse.no_conjugate", [&] { return values_of(q / norm_squared(q)); });
-        c.add("inverse.divide_by_length", [&] { return values_of(conjugate(q) / length(q)); });
-        c.add("inverse.real_negated", [&] { return values_of(-q / norm_squared(q)); });
-        c.add("inverse.no_divide", [&] { return values_of(conjugate(q)); });
-        break;
-    }
-    case Kind::Dot: {
-        const Quaternion& q1 = qs.at(0);
-        const Quaternion& q2 = qs.at(1);
-        c.add("dot.as_product", AnswerShape::Quaternion, [&] { return values_of(q1 * q2); });
-        c.add("dot.as_product", [&] { return std::vector<Number>{(q1 * q2).w}; });
-        c.add("dot.vector_only", [&] { return std::vector<Number>{dot(q1.vector(), q2.vector())}; });
-        break;
-    }
-    case Kind::Add: {
-        const Quaternion& q1 = qs.at(0);
-        const Quaternion& q2 = qs.at(1);
-        c.add("add.difference", [&] { return values_of(q1 - q2); });
-        break;
-    }
-    case Kind::Combine: {
-        const Number& a = p.scalars.at(0);
-        const Number& b = p.scalars.at(1);
-        const Quaternion& q1 = qs.at(0);
-        const Quaternion& q2 = qs.at(1);
-        c.add("combine.sign_slip", [&] { return values_of(a * q1 - b * q2); });
-        break;
-    }
-    case Kind::Product: product_mistakes(c, qs.at(0), qs.at(1)); break;
-    case Kind::Rotation:
-    case Kind::Exp: rotation_mistakes(c, p.axis.value(), p.angle.value()); break;
-    case Kind::Angle: {
-        const Quaternion& q1 = qs.at(0);
-        const Quaternion& q2 = qs.at(1);
-        const Number d = dot(unit_of(q1), unit_of(q2));
-        c.add("angle.no_acos", [&] { return std::vector<Number>{d}; });
-        c.add("angle.radians", [&] {
-            return std::vector<Number>{Number::approximate(acos_of(d).degrees.to_double() * std::numbers::pi / 180.0)};
-        });
-        c.add("angle.not_normalized", [&] { return std::vector<Number>{acos_of(dot(q1, q2)).degrees}; });
-        break;
-    }
-    case Kind::Vector: {
-        const Vec3& v = p.vector.value();
-        c.add("vector.zero_last", [&] { return std::vector<Number>{v.x, v.y, v.z, Number(0)}; });
-        break;
-    }
-    case Kind::Rotate: rotate_mistakes(c, p); break;
-    case Kind::Matrix: {
-        const Quaternion& q = qs.at(0);
-        matrix_mistakes(c, rotation_matrix(unit_of(q)), "matrix");
-        c.add("matrix.not_normalized", [&] { return values_of(rotation_matrix(q)); });
-        break;
-    }
-    case Kind::Rodrigues: {
-        const Vec3& axis = p.axis.value();
-        const Angle& angle = p.angle.value();
-        const Vec3 unit = normalized(axis);
-        const Angle half = angle.half();
-        matrix_mistakes(c, rodrigues_matrix(axis, angle), "rodrigues");
-        c.add("rodrigues.axis_not_normalized", [&] { return values_of(rodrigues_with(axis, sin_of(angle), cos_of(angle))); });
-        c.add("rodrigues.half_angle", [&] { return values_of(rodrigues_with(unit, sin_of(half), cos_of(half))); });
-        c.add("rodrigues.degrees_as_radians",
-              [&] { return values_of(rodrigues_with(unit, sin_as_radians(angle), cos_as_radians(angle))); });
-        c.add("rodrigues.sin_cos_swapped", [&] { return values_of(rodrigues_with(unit, cos_of(angle), sin_of(angle))); });
-        break;
-    }
-    }
+    mistakes::Collector c(right.values, right.shape, rotation);
+    kind_behaviour(p.kind).mistakes(c, p);
     return c.take();
 }
 

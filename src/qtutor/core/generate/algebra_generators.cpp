@@ -1,6 +1,5 @@
 // Candidates of the quaternion-algebra kinds: sections 1–5 and 9.a.
 #include <algorithm>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -24,73 +23,71 @@ Problem with_quaternions(Kind kind, std::vector<Quaternion> quaternions) {
 
 } // namespace
 
-std::optional<Problem> algebra_candidate(Kind kind, DrawContext& draw) {
-    const DifficultyRange& range = draw.range();
-    switch (kind) {
-        case Kind::Parts: {
-            // Both parts present, so the exercise asks for something in each.
-            Quaternion q = draw.quaternion();
-            if (q.w.is_zero() || q.vector().is_zero()) return std::nullopt;
-            return with_quaternions(kind, {q});
-        }
-        case Kind::FromParts: {
-            Problem p;
-            p.kind = kind;
-            p.scalars = {draw.nonzero_component()};
-            p.vector = draw.vector();
-            return p;
-        }
-        case Kind::Norm:
-            return with_quaternions(kind, {draw.quaternion()});
-        case Kind::Length:
-        case Kind::Normalize:
-        case Kind::Inverse: {
-            Quaternion q = draw.quaternion(); // nonzero: N(q) ≠ 0
-            if (perfect_square_wanted(kind, range) && !has_perfect_square_norm(q)) return std::nullopt;
-            // Normalizing a unit quaternion asks nothing.
-            if (kind == Kind::Normalize && norm_squared(q) == Number(1)) return std::nullopt;
-            return with_quaternions(kind, {q});
-        }
-        case Kind::Conjugate: {
-            Quaternion q = draw.quaternion();
-            if (q.vector().is_zero()) return std::nullopt; // q̃ = q would ask nothing
-            return with_quaternions(kind, {q});
-        }
-        case Kind::Dot:
-        case Kind::Add: {
-            Quaternion q1 = draw.quaternion();
-            Quaternion q2 = draw.quaternion();
-            if (q1 == q2) return std::nullopt;
-            return with_quaternions(kind, {q1, q2});
-        }
-        case Kind::Combine: {
-            const std::int64_t a = draw.scalar();
-            const std::int64_t b = draw.scalar();
-            if (a == 1 && b == 1) return std::nullopt; // that is `add`
-            Quaternion q1 = draw.quaternion();
-            Quaternion q2 = draw.quaternion();
-            if (q1 == q2) return std::nullopt;
-            Problem p = with_quaternions(kind, {q1, q2});
-            p.scalars = {Number(a), Number(b)};
-            return p;
-        }
-        case Kind::Product: {
-            // Vector parts that are not parallel, so the cross product has something to do.
-            Quaternion q1 = draw.quaternion();
-            Quaternion q2 = draw.quaternion();
-            if (cross(q1.vector(), q2.vector()).is_zero()) return std::nullopt;
-            return with_quaternions(kind, {q1, q2});
-        }
-        case Kind::Vector: {
-            Problem p;
-            p.kind = kind;
-            p.vector = draw.vector();
-            return p;
-        }
-        default:
-            break;
-    }
-    throw std::logic_error("algebra_candidate: not an algebra kind");
+std::optional<Problem> parts_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    // Both parts present, so the exercise asks for something in each.
+    Quaternion q = draw.quaternion();
+    if (q.w.is_zero() || q.vector().is_zero()) return std::nullopt;
+    return with_quaternions(kind, {q});
+}
+
+std::optional<Problem> from_parts_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    Problem p;
+    p.kind = kind;
+    p.scalars = {draw.nonzero_component()};
+    p.vector = draw.vector();
+    return p;
+}
+
+std::optional<Problem> norm_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    return with_quaternions(kind, {draw.quaternion()});
+}
+
+std::optional<Problem> perfect_square_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    Quaternion q = draw.quaternion(); // nonzero: N(q) ≠ 0
+    if (perfect_square_wanted(kind, draw.range()) && !has_perfect_square_norm(q)) return std::nullopt;
+    // Normalizing a unit quaternion asks nothing.
+    if (kind == Kind::Normalize && norm_squared(q) == Number(1)) return std::nullopt;
+    return with_quaternions(kind, {q});
+}
+
+std::optional<Problem> conjugate_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    Quaternion q = draw.quaternion();
+    if (q.vector().is_zero()) return std::nullopt; // q̃ = q would ask nothing
+    return with_quaternions(kind, {q});
+}
+
+std::optional<Problem> two_quaternions_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    Quaternion q1 = draw.quaternion();
+    Quaternion q2 = draw.quaternion();
+    if (q1 == q2) return std::nullopt;
+    return with_quaternions(kind, {q1, q2});
+}
+
+std::optional<Problem> combine_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    const std::int64_t a = draw.scalar();
+    const std::int64_t b = draw.scalar();
+    if (a == 1 && b == 1) return std::nullopt; // that is `add`
+    Quaternion q1 = draw.quaternion();
+    Quaternion q2 = draw.quaternion();
+    if (q1 == q2) return std::nullopt;
+    Problem p = with_quaternions(kind, {q1, q2});
+    p.scalars = {Number(a), Number(b)};
+    return p;
+}
+
+std::optional<Problem> product_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    // Vector parts that are not parallel, so the cross product has something to do.
+    Quaternion q1 = draw.quaternion();
+    Quaternion q2 = draw.quaternion();
+    if (cross(q1.vector(), q2.vector()).is_zero()) return std::nullopt;
+    return with_quaternions(kind, {q1, q2});
+}
+
+std::optional<Problem> vector_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    Problem p;
+    p.kind = kind;
+    p.vector = draw.vector();
+    return p;
 }
 
 } // namespace qtutor::generators

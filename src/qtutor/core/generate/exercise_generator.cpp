@@ -7,6 +7,7 @@
 
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/kind_generators.hpp"
+#include "qtutor/core/kinds/kind_registry.hpp"
 
 namespace qtutor {
 
@@ -19,18 +20,6 @@ constexpr int max_draw_attempts = 20'000;
 
 // Redraws allowed for one exercise that repeats an earlier one of the sheet.
 constexpr int max_repeat_attempts = 2'000;
-
-bool is_rotation_kind(Kind kind) {
-    switch (kind) {
-        case Kind::Rotation:
-        case Kind::Angle:
-        case Kind::Exp:
-        case Kind::Rotate:
-        case Kind::Matrix:
-        case Kind::Rodrigues: return true;
-        default: return false;
-    }
-}
 
 void append_key(std::string& key, const Number& n) {
     if (!n.is_exact()) {
@@ -82,14 +71,14 @@ void append_key(std::string& key, const Quaternion& q) {
 } // namespace
 
 Problem draw_problem(Kind kind, Difficulty difficulty, const GeneratorSpec& spec, SplitMix64& rng, OperandForm form) {
-    if (form == OperandForm::AxisAngle && kind != Kind::Rotate) {
+    if (form == OperandForm::AxisAngle && operand_forms(kind_info(kind)).size() < 2) {
         throw std::invalid_argument("draw_problem: only rotate has the axis-and-angle form");
     }
+    const auto candidate_of = kind_behaviour(kind).candidate;
     generators::DrawContext draw(spec.range(difficulty), rng);
     for (int attempt = 0; attempt < max_draw_attempts; ++attempt) {
         try {
-            auto candidate = is_rotation_kind(kind) ? generators::rotation_candidate(kind, form, draw)
-                                                    : generators::algebra_candidate(kind, draw);
+            auto candidate = candidate_of(kind, form, draw);
             if (!candidate) continue;
             generators::compute_answer(*candidate);
             return std::move(*candidate);

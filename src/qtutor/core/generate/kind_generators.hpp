@@ -6,17 +6,32 @@
 #include "qtutor/core/generate/draw_context.hpp"
 #include "qtutor/core/model/problem.hpp"
 
-// Internal to the exercise generators: candidate problems by kind group, and the
-// check that a candidate's answer can be computed exactly.
+// Internal to the exercise generators: the generate layer's column of the kind
+// registry (core/kinds/kind_registry.cpp), and the check that a candidate's answer
+// can be computed exactly.
 namespace qtutor::generators {
 
-// A candidate problem of sections 1–5 and 9.a (parts ... product, vector), or
-// nothing when the draw is degenerate or not nice enough; the caller redraws.
-std::optional<Problem> algebra_candidate(Kind kind, DrawContext& draw);
-
-// A candidate problem of sections 6–10 (rotation, angle, exp, rotate, matrix,
-// rodrigues), or nothing when the draw is degenerate; the caller redraws.
+// Each draws a candidate problem of `kind` in the operand form `form` (only rotate
+// has a choice; the others take OperandForm::Standard), or gives nothing when the
+// draw is degenerate or not nice enough; the caller redraws. The draws, their number
+// and their order make the sheets: changing them changes every sheet of the kind.
+std::optional<Problem> parts_candidate(Kind kind, OperandForm form, DrawContext& draw);
+std::optional<Problem> from_parts_candidate(Kind kind, OperandForm form, DrawContext& draw);
+std::optional<Problem> norm_candidate(Kind kind, OperandForm form, DrawContext& draw);
+// One nonzero quaternion, of perfect-square N(q) where the range asks: length, normalize, inverse.
+std::optional<Problem> perfect_square_candidate(Kind kind, OperandForm form, DrawContext& draw);
+std::optional<Problem> conjugate_candidate(Kind kind, OperandForm form, DrawContext& draw);
+// Two different quaternions: dot, add.
+std::optional<Problem> two_quaternions_candidate(Kind kind, OperandForm form, DrawContext& draw);
+std::optional<Problem> combine_candidate(Kind kind, OperandForm form, DrawContext& draw);
+std::optional<Problem> product_candidate(Kind kind, OperandForm form, DrawContext& draw);
+// An axis and an angle of the range's angles: rotation, exp.
 std::optional<Problem> rotation_candidate(Kind kind, OperandForm form, DrawContext& draw);
+std::optional<Problem> angle_candidate(Kind kind, OperandForm form, DrawContext& draw);
+std::optional<Problem> vector_candidate(Kind kind, OperandForm form, DrawContext& draw);
+std::optional<Problem> rotate_candidate(Kind kind, OperandForm form, DrawContext& draw);
+std::optional<Problem> matrix_candidate(Kind kind, OperandForm form, DrawContext& draw);
+std::optional<Problem> rodrigues_candidate(Kind kind, OperandForm form, DrawContext& draw);
 
 // Computes the problem's answer with the core's plain functions (no steps), so
 // that a problem whose exact numbers outgrow 64 bits is found here, as an

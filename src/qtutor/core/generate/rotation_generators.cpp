@@ -1,6 +1,4 @@
 // Candidates of the rotation kinds: sections 6–10.
-#include <stdexcept>
-
 #include "qtutor/core/generate/kind_generators.hpp"
 #include "qtutor/core/math/trig.hpp"
 
@@ -16,10 +14,23 @@ Problem with_axis_angle(Kind kind, const Vec3& axis, const Angle& angle) {
     return p;
 }
 
+} // namespace
+
+std::optional<Problem> rotation_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    // Both write q = [cos(θ/2), v̂ sin(θ/2)].
+    const Vec3 axis = draw.axis();
+    return with_axis_angle(kind, axis, draw.angle(draw.range().angles, true));
+}
+
+std::optional<Problem> rodrigues_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    const Vec3 axis = draw.axis();
+    return with_axis_angle(kind, axis, draw.angle(draw.range().rodrigues_angles, false));
+}
+
 // The two quaternions of an `angle` exercise, or nothing when they are parallel
 // (equal, negatives or multiples of each other: the angle says nothing) or, for
 // special_result, when the angle is not a multiple of 15°.
-std::optional<Problem> angle_candidate(DrawContext& draw) {
+std::optional<Problem> angle_candidate(Kind kind, OperandForm, DrawContext& draw) {
     const AngleInputRange& inputs = draw.range().angle_inputs;
     Quaternion q1 = inputs.unit_inputs ? draw.unit_quaternion() : draw.quaternion();
     Quaternion q2 = inputs.unit_inputs ? draw.unit_quaternion() : draw.quaternion();
@@ -33,56 +44,35 @@ std::optional<Problem> angle_candidate(DrawContext& draw) {
         if (!c.is_exact() || !exact_acos(c.exact()).has_value()) return std::nullopt;
     }
     Problem p;
-    p.kind = Kind::Angle;
+    p.kind = kind;
     p.quaternions = {q1, q2};
     return p;
 }
 
-} // namespace
-
-std::optional<Problem> rotation_candidate(Kind kind, OperandForm form, DrawContext& draw) {
-    const DifficultyRange& range = draw.range();
-    switch (kind) {
-        case Kind::Rotation:
-        case Kind::Exp: {
-            // Both write q = [cos(θ/2), v̂ sin(θ/2)].
-            const Vec3 axis = draw.axis();
-            return with_axis_angle(kind, axis, draw.angle(range.angles, true));
-        }
-        case Kind::Rodrigues: {
-            const Vec3 axis = draw.axis();
-            return with_axis_angle(kind, axis, draw.angle(range.rodrigues_angles, false));
-        }
-        case Kind::Angle:
-            return angle_candidate(draw);
-        case Kind::Rotate: {
-            Problem p;
-            p.kind = kind;
-            Vec3 axis;
-            if (form == OperandForm::AxisAngle) {
-                axis = draw.axis();
-                p.axis = axis;
-                p.angle = draw.angle(range.angles, true);
-            } else {
-                const Quaternion q = draw.unit_quaternion();
-                axis = q.vector();
-                p.quaternions = {q};
-            }
-            p.vector = draw.vector();
-            // A vector along the axis does not move: nothing to compute.
-            if (cross(axis, *p.vector).is_zero()) return std::nullopt;
-            return p;
-        }
-        case Kind::Matrix: {
-            Problem p;
-            p.kind = kind;
-            p.quaternions = {draw.unit_quaternion()};
-            return p;
-        }
-        default:
-            break;
+std::optional<Problem> rotate_candidate(Kind kind, OperandForm form, DrawContext& draw) {
+    Problem p;
+    p.kind = kind;
+    Vec3 axis;
+    if (form == OperandForm::AxisAngle) {
+        axis = draw.axis();
+        p.axis = axis;
+        p.angle = draw.angle(draw.range().angles, true);
+    } else {
+        const Quaternion q = draw.unit_quaternion();
+        axis = q.vector();
+        p.quaternions = {q};
     }
-    throw std::logic_error("rotation_candidate: not a rotation kind");
+    p.vector = draw.vector();
+    // A vector along the axis does not move: nothing to compute.
+    if (cross(axis, *p.vector).is_zero()) return std::nullopt;
+    return p;
+}
+
+std::optional<Problem> matrix_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    Problem p;
+    p.kind = kind;
+    p.quaternions = {draw.unit_quaternion()};
+    return p;
 }
 
 } // namespace qtutor::generators
