@@ -56,7 +56,6 @@ set(QTUTOR_CORE_GENERATE_SOURCES
   generate/exercise_generator.cpp
   generate/generator_spec.cpp
   generate/algebra_generators.cpp
-  generate/answer_check.cpp
   generate/draw_context.cpp
   generate/rotation_generators.cpp
   generate/section_selection.cpp

@@ -8,6 +8,7 @@
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/kind_generators.hpp"
 #include "qtutor/core/kinds/kind_registry.hpp"
+#include "qtutor/core/solve/solve.hpp"
 
 namespace qtutor {
 
@@ -20,6 +21,13 @@ constexpr int max_draw_attempts = 20'000;
 
 // Redraws allowed for one exercise that repeats an earlier one of the sheet.
 constexpr int max_repeat_attempts = 2'000;
+
+// Computes the candidate's answer without steps (solve_answer) and the sign of each
+// value, where exact numbers too large overflow: a candidate whose numbers outgrow
+// 64 bits is found here, as an OverflowError, and redrawn instead of failing later.
+void require_exact_answer(const Problem& candidate) {
+    for (const Number& value : solve_answer(candidate).values) (void)value.sign();
+}
 
 void append_key(std::string& key, const Number& n) {
     if (!n.is_exact()) {
@@ -80,7 +88,7 @@ Problem draw_problem(Kind kind, Difficulty difficulty, const GeneratorSpec& spec
         try {
             auto candidate = candidate_of(kind, form, draw);
             if (!candidate) continue;
-            generators::compute_answer(*candidate);
+            require_exact_answer(*candidate);
             return std::move(*candidate);
         } catch (const OverflowError&) {
             // Numbers too large for exact arithmetic: not an exercise for a sheet; redraw.

@@ -7,8 +7,7 @@
 #include "qtutor/core/model/problem.hpp"
 
 // Internal to the exercise generators: the generate layer's column of the kind
-// registry (core/kinds/kind_registry.cpp), and the check that a candidate's answer
-// can be computed exactly.
+// registry (core/kinds/kind_registry.cpp).
 namespace qtutor::generators {
 
 // Each draws a candidate problem of `kind` in the operand form `form` (only rotate
@@ -32,11 +31,5 @@ std::optional<Problem> vector_candidate(Kind kind, OperandForm form, DrawContext
 std::optional<Problem> rotate_candidate(Kind kind, OperandForm form, DrawContext& draw);
 std::optional<Problem> matrix_candidate(Kind kind, OperandForm form, DrawContext& draw);
 std::optional<Problem> rodrigues_candidate(Kind kind, OperandForm form, DrawContext& draw);
-
-// Computes the problem's answer with the core's plain functions (no steps), so
-// that a problem whose exact numbers outgrow 64 bits is found here, as an
-// OverflowError, and redrawn instead of failing in the solver. Also compares the
-// answer's sign where the solver will (acos needs |x| ≤ 1).
-void compute_answer(const Problem& problem);
 
 } // namespace qtutor::generators
