@@ -3,7 +3,6 @@
 // that say what the solvers do.
 #include <gtest/gtest.h>
 
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,16 +13,12 @@
 #include "qtutor/core/kinds/kind_registry.hpp"
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/core/solve/solve.hpp"
+#include "support/operand_words.hpp"
 
 namespace qtutor {
 namespace {
 
-std::vector<std::string> words(std::string_view text) {
-    std::istringstream in{std::string(text)};
-    std::vector<std::string> out;
-    for (std::string w; in >> w;) out.push_back(w);
-    return out;
-}
+using testing::operand_words;
 
 // The MathError message of solve(p), or "" when it solves.
 std::string refusal(const Problem& p) {
@@ -66,7 +61,7 @@ TEST(KindRegistry, EveryUsageNameIsAnOperand) {
 TEST(KindRegistry, TraitsSayWhatTheSolversDo) {
     for (const KindInfo& info : all_kinds()) {
         SCOPED_TRACE(std::string(info.name));
-        const Problem example = read_problem(info.kind, words(info.example));
+        const Problem example = read_problem(info.kind, operand_words(info.example));
         const Solution solved = solve(example);
         EXPECT_EQ(solved.answer.shape, info.answer);
         EXPECT_EQ(solve_answer(example).shape, info.answer);

@@ -1,4 +1,3 @@
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -7,19 +6,14 @@
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/core/input/problem_reader.hpp"
+#include "support/operand_words.hpp"
 
 using namespace qtutor;
+using qtutor::testing::operand_words;
 
 namespace {
 
 Exact root(std::int64_t n, Rational c = 1) { return Exact::sqrt_of(n, c); }
-
-std::vector<std::string> words(std::string_view text) {
-    std::istringstream in{std::string(text)};
-    std::vector<std::string> out;
-    for (std::string w; in >> w;) out.push_back(w);
-    return out;
-}
 
 // The message of the Error (not an InputError) that read_problem throws, or "" if none.
 std::string count_error(Kind kind, const std::vector<std::string>& operands) {
@@ -65,7 +59,7 @@ TEST(ProblemReader, TwoQuaternionKindsKeepTheOrder) {
 }
 
 TEST(ProblemReader, Combine) {
-    const Problem p = read_problem(Kind::Combine, words("3 [2,1,0,-1] -2 [3,1,-2,1]"));
+    const Problem p = read_problem(Kind::Combine, operand_words("3 [2,1,0,-1] -2 [3,1,-2,1]"));
     EXPECT_EQ(p.kind, Kind::Combine);
     ASSERT_EQ(p.scalars.size(), 2U);
     EXPECT_EQ(p.scalars[0], Number(3));
@@ -122,7 +116,7 @@ TEST(ProblemReader, RotateWithAQuaternion) {
 }
 
 TEST(ProblemReader, RotateWithAxisAndAngle) {
-    const Problem p = read_problem(Kind::Rotate, words("(1,0,0) 90 (0,1,2)"));
+    const Problem p = read_problem(Kind::Rotate, operand_words("(1,0,0) 90 (0,1,2)"));
     EXPECT_TRUE(p.quaternions.empty());
     ASSERT_TRUE(p.axis && p.angle && p.vector);
     EXPECT_EQ(*p.axis, (Vec3{1, 0, 0}));
@@ -133,7 +127,7 @@ TEST(ProblemReader, RotateWithAxisAndAngle) {
 TEST(ProblemReader, EveryKindReadsItsOwnExample) {
     for (const auto& info : all_kinds()) {
         SCOPED_TRACE(std::string(info.name));
-        const Problem p = read_problem(info.kind, words(info.example));
+        const Problem p = read_problem(info.kind, operand_words(info.example));
         EXPECT_EQ(p.kind, info.kind);
     }
 }
@@ -148,12 +142,12 @@ TEST(ProblemReader, WrongOperandCounts) {
     EXPECT_EQ(count_error(Kind::Product, {"[2,1,0,1]"}), "product takes 2 operands (Q1 Q2), got 1");
     EXPECT_EQ(count_error(Kind::Norm, {}), "norm takes 1 operand (Q), got 0");
     EXPECT_EQ(count_error(Kind::Norm, {"[1,0,0,0]", "[1,0,0,0]"}), "norm takes 1 operand (Q), got 2");
-    EXPECT_EQ(count_error(Kind::Combine, words("3 [2,1,0,-1] -2")), "combine takes 4 operands (A Q1 B Q2), got 3");
+    EXPECT_EQ(count_error(Kind::Combine, operand_words("3 [2,1,0,-1] -2")), "combine takes 4 operands (A Q1 B Q2), got 3");
     EXPECT_EQ(count_error(Kind::FromParts, {"5"}), "from-parts takes 2 operands (REAL VECTOR), got 1");
     EXPECT_EQ(count_error(Kind::Rotation, {"(1,0,0)"}), "rotation takes 2 operands (AXIS ANGLE), got 1");
     EXPECT_EQ(count_error(Kind::Rotate, {"(1,0,0)"}),
               "rotate takes 2 operands (Q VECTOR) or 3 operands (AXIS ANGLE VECTOR), got 1");
-    EXPECT_EQ(count_error(Kind::Rotate, words("a b c d")),
+    EXPECT_EQ(count_error(Kind::Rotate, operand_words("a b c d")),
               "rotate takes 2 operands (Q VECTOR) or 3 operands (AXIS ANGLE VECTOR), got 4");
 }
 

@@ -20,11 +20,13 @@
 #include "qtutor/render/picture/tikz_picture.hpp"
 #include "render/sheet_fixtures.hpp"
 #include "support/latex_compile.hpp"
+#include "support/operand_words.hpp"
 #include "support/required_tool.hpp"
 #include "support/svg_shapes.hpp"
 
 using namespace qtutor;
 using qtutor::testing::make_variant;
+using qtutor::testing::operand_words;
 using qtutor::testing::sample_header;
 using qtutor::testing::svg_arrow_tip;
 using qtutor::testing::svg_distance;
@@ -40,13 +42,6 @@ Solution solved(const std::string& kind, const std::vector<std::string>& operand
     return solve(read_problem(*kind_from_name(kind), operands));
 }
 
-// The operands of a usage example: "(1,0,0) 90 (0,1,2)" → {"(1,0,0)", "90", "(0,1,2)"}.
-std::vector<std::string> operands_of(std::string_view example) {
-    std::istringstream in{std::string(example)};
-    std::vector<std::string> out;
-    for (std::string w; in >> w;) out.push_back(w);
-    return out;
-}
 
 Eigen::Vector3d eigen(const Vec3& v) { return {v.x.to_double(), v.y.to_double(), v.z.to_double()}; }
 
@@ -140,7 +135,7 @@ TEST(RotationPicture, OnlyRotationKindsHaveOne) {
         const bool has_picture = pictured.count(info.name) == 1;
         EXPECT_EQ(info.picture == Picture::Rotation, has_picture);
         // The example of --help; rotate's is by an axis and an angle, by q below.
-        EXPECT_EQ(rotation_picture(solved(std::string(info.name), operands_of(info.example))).has_value(), has_picture);
+        EXPECT_EQ(rotation_picture(solved(std::string(info.name), operand_words(info.example))).has_value(), has_picture);
     }
     EXPECT_TRUE(rotation_picture(solved("rotate", {"[sqrt(2)/2,sqrt(2)/2,0,0]", "(0,1,2)"})));
 }
