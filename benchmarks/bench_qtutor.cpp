@@ -11,6 +11,7 @@
 #include "qtutor/core/input/answer_reader.hpp"
 #include "qtutor/core/math/exact.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/generate/solved_exercises.hpp"
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/core/input/problem_reader.hpp"
 #include "qtutor/core/base/random.hpp"
@@ -151,12 +152,9 @@ const SheetVariant& bench_variant() {
         const GeneratorSpec& spec = generator_spec();
         const auto sections =
             resolve_sections({"product", "rotate", "matrix", "inverse", "norm", "dot", "conjugate", "exp"}, spec);
-        SheetVariant v{StudentInfo{"s0001", "Ana García"}, derive_seed(1, "s0001"), {}};
-        for (auto& e : generate_exercises(sections, 2, Difficulty::Medium, spec, v.seed)) {
-            Solution s = solve(e.problem);
-            v.items.push_back({std::move(e), std::move(s)});
-        }
-        return v;
+        const std::uint64_t seed = derive_seed(1, "s0001");
+        return SheetVariant{StudentInfo{"s0001", "Ana García"}, seed,
+                            solved_exercises(sections, 2, Difficulty::Medium, spec, seed)};
     }();
     return variant;
 }
@@ -167,9 +165,8 @@ void BM_GenerateAndSolve16(benchmark::State& state) {
         resolve_sections({"product", "rotate", "matrix", "inverse", "norm", "dot", "conjugate", "exp"}, spec);
     std::uint64_t n = 0;
     for (auto _ : state) {
-        for (auto& e : generate_exercises(sections, 2, Difficulty::Medium, spec, derive_seed(1, std::to_string(++n)))) {
-            benchmark::DoNotOptimize(solve(e.problem));
-        }
+        benchmark::DoNotOptimize(
+            solved_exercises(sections, 2, Difficulty::Medium, spec, derive_seed(1, std::to_string(++n))));
     }
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 16);
 }

@@ -7,7 +7,7 @@
 
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/generate/generator_spec.hpp"
-#include "qtutor/core/solve/solve.hpp"
+#include "qtutor/core/generate/solved_exercises.hpp"
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/render/sheet/sheet_documents.hpp"
 
@@ -22,13 +22,8 @@ inline SheetVariant make_variant(Difficulty difficulty, std::uint64_t seed, int 
                                  std::optional<StudentInfo> student = std::nullopt,
                                  const std::vector<std::string>& sections = {"all"}) {
     const GeneratorSpec& spec = generator_spec();
-    SheetVariant variant{std::move(student), seed, {}};
-    for (auto& exercise :
-         generate_exercises(resolve_sections(sections, spec), count_per_section, difficulty, spec, seed)) {
-        Solution solution = solve(exercise.problem);
-        variant.items.push_back({std::move(exercise), std::move(solution)});
-    }
-    return variant;
+    return SheetVariant{std::move(student), seed,
+                        solved_exercises(resolve_sections(sections, spec), count_per_section, difficulty, spec, seed)};
 }
 
 inline SheetHeader sample_header() { return SheetHeader{"Quaternions: homework 3", "Springfield High", "Math 101", "2024-05-01", 2}; }

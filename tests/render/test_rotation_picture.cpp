@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <pugixml.hpp>
 
+#include "qtutor/core/generate/solved_exercises.hpp"
 #include "qtutor/core/input/problem_reader.hpp"
 #include "qtutor/core/solve/solve.hpp"
 #include "qtutor/render/picture/rotation_picture.hpp"
@@ -405,11 +406,8 @@ TEST(AnswerKeyPictures, PlannedFilesAreTheFilesWritten) {
             const auto sections = resolve_sections(names, spec);
             const auto planned = planned_picture_files(sections, count, spec);
             for (const std::uint64_t seed : {1U, 4U}) {
-                SheetVariant variant{std::nullopt, seed, {}};
-                for (auto& exercise : generate_exercises(sections, count, Difficulty::Medium, spec, seed)) {
-                    Solution solution = solve(exercise.problem);
-                    variant.items.push_back({std::move(exercise), std::move(solution)});
-                }
+                const SheetVariant variant{std::nullopt, seed,
+                                           solved_exercises(sections, count, Difficulty::Medium, spec, seed)};
                 std::vector<std::string> written;
                 for (const auto& file : picture_files(variant)) written.push_back(file.first);
                 EXPECT_EQ(written, planned) << names.front() << " " << count;

@@ -54,6 +54,7 @@ set(QTUTOR_CORE_GENERATE_SOURCES
   generate/draw_context.cpp
   generate/rotation_generators.cpp
   generate/section_selection.cpp
+  generate/solved_exercises.cpp
 )
 
 set(QTUTOR_CORE_CHECK_SOURCES

@@ -5,8 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "qtutor/core/model/exercise.hpp"
-#include "qtutor/core/model/solution.hpp"
+#include "qtutor/core/generate/solved_exercises.hpp"
 #include "qtutor/render/print/expr_printer.hpp"
 #include "qtutor/render/sheet/template_set.hpp"
 
@@ -27,12 +26,6 @@ struct SheetHeader {
 struct StudentInfo {
     std::string id;
     std::string name;
-};
-
-// An exercise of a sheet with its worked solution (solve(exercise.problem)).
-struct SolvedExercise {
-    Exercise exercise;
-    Solution solution;
 };
 
 // One student's version of the sheet (or the only one, without a roster).

@@ -1,0 +1,20 @@
+#include "qtutor/core/generate/solved_exercises.hpp"
+
+#include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/solve/solve.hpp"
+
+namespace qtutor {
+
+std::vector<SolvedExercise> solved_exercises(const std::vector<std::string>& section_slugs, int count_per_section,
+                                             Difficulty difficulty, const GeneratorSpec& spec, std::uint64_t seed) {
+    std::vector<Exercise> exercises = generate_exercises(section_slugs, count_per_section, difficulty, spec, seed);
+    std::vector<SolvedExercise> solved;
+    solved.reserve(exercises.size());
+    for (auto& exercise : exercises) {
+        Solution solution = solve(exercise.problem);
+        solved.push_back({std::move(exercise), std::move(solution)});
+    }
+    return solved;
+}
+
+} // namespace qtutor

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "qtutor/core/generate/generator_spec.hpp"
+#include "qtutor/core/model/exercise.hpp"
+#include "qtutor/core/model/solution.hpp"
+
+namespace qtutor {
+
+// An exercise of a sheet with its worked solution (solve(exercise.problem)).
+struct SolvedExercise {
+    Exercise exercise;
+    Solution solution;
+};
+
+// The exercises generate_exercises makes from these arguments, each with the
+// solution `qtutor solve` gives, in the same order. Throws what
+// generate_exercises and solve throw.
+std::vector<SolvedExercise> solved_exercises(const std::vector<std::string>& section_slugs, int count_per_section,
+                                             Difficulty difficulty, const GeneratorSpec& spec, std::uint64_t seed);
+
+} // namespace qtutor
