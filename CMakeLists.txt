@@ -57,6 +57,11 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Libedit REQUIRED IMPORTED_TARGET libedit)
 
+# One version for the whole program: qtutor/version.hpp, generated from PROJECT_VERSION.
+configure_file(src/qtutor/version.hpp.in "${PROJECT_BINARY_DIR}/generated/qtutor/version.hpp" @ONLY)
+add_library(qtutor_version INTERFACE)
+target_include_directories(qtutor_version INTERFACE "${PROJECT_BINARY_DIR}/generated")
+
 add_subdirectory(content)
 add_subdirectory(templates)
 add_subdirectory(katex)

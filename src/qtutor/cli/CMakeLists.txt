@@ -16,7 +16,7 @@ set(QTUTOR_CLI_SOURCES
 )
 
 add_library(qtutor_cli STATIC ${QTUTOR_CLI_SOURCES})
-target_link_libraries(qtutor_cli PUBLIC qtutor_render CLI11::CLI11 PRIVATE Fccp::Fccp PkgConfig::Libedit Threads::Threads qtutor_warnings)
+target_link_libraries(qtutor_cli PUBLIC qtutor_render CLI11::CLI11 PRIVATE Fccp::Fccp PkgConfig::Libedit Threads::Threads qtutor_version qtutor_warnings)
 
 add_executable(qtutor main.cpp)
 target_link_libraries(qtutor PRIVATE qtutor_cli qtutor_warnings)

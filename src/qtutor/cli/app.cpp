@@ -12,12 +12,13 @@
 #include "qtutor/cli/sheet_command.hpp"
 #include "qtutor/cli/solve_command.hpp"
 #include "qtutor/core/base/errors.hpp"
+#include "qtutor/version.hpp"
 
 namespace qtutor::cli {
 
 int run(int argc, char** argv) {
     CLI::App app{"qtutor: step-by-step worked solutions for quaternion algebra (chapter 7)", "qtutor"};
-    app.set_version_flag("--version", "qtutor 0.1.0");
+    app.set_version_flag("--version", std::string(program_version));
     app.require_subcommand(1);
     app.footer(kinds_help());
 

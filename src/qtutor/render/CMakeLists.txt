@@ -58,6 +58,5 @@ set(QTUTOR_RENDER_PRACTICE_SOURCES
 add_library(qtutor_render STATIC ${QTUTOR_RENDER_TEXT_SOURCES} ${QTUTOR_RENDER_PRINT_SOURCES} ${QTUTOR_RENDER_SOLUTION_SOURCES}
             ${QTUTOR_RENDER_PICTURE_SOURCES} ${QTUTOR_RENDER_SHEET_SOURCES} ${QTUTOR_RENDER_KEY_SOURCES}
             ${QTUTOR_RENDER_REPORT_SOURCES} ${QTUTOR_RENDER_PRACTICE_SOURCES})
-target_link_libraries(qtutor_render PUBLIC qtutor_catalog qtutor_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE qtutor_templates qtutor_katex KainjowMustache::KainjowMustache qtutor_warnings)
-# The answer key names the program that wrote it.
-target_compile_definitions(qtutor_render PRIVATE "QTUTOR_VERSION=\"${PROJECT_VERSION}\"")
+# qtutor_version: the answer key and the practice log name the program that wrote them.
+target_link_libraries(qtutor_render PUBLIC qtutor_catalog qtutor_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE qtutor_templates qtutor_katex KainjowMustache::KainjowMustache qtutor_version qtutor_warnings)

@@ -10,10 +10,7 @@
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/render/solution/json_renderer.hpp"
 #include "qtutor/render/solution/prompt_renderer.hpp"
-
-#ifndef QTUTOR_VERSION
-#error "QTUTOR_VERSION must be defined by the build (src/qtutor/render/CMakeLists.txt)"
-#endif
+#include "qtutor/version.hpp"
 
 namespace qtutor {
 
@@ -120,7 +117,7 @@ AnswerKeyWriter::AnswerKeyWriter(std::ostream& out, const SheetInfo& info, const
     const std::vector<std::pair<std::string, json>> fields{
         {"schema", "qtutor-answer-key"},
         {"version", answer_key_version},
-        {"generator", "qtutor " QTUTOR_VERSION},
+        {"generator", std::string(program_version)},
         {"title", info.header.title},
         {"school", info.header.school},
         {"course", info.header.course},

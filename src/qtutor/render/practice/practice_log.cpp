@@ -5,6 +5,7 @@
 #include "qtutor/render/key/answer_key_json.hpp"
 #include "qtutor/render/report/check_report.hpp"
 #include "qtutor/render/sheet/sheet_documents.hpp"
+#include "qtutor/version.hpp"
 
 namespace qtutor {
 
@@ -81,7 +82,7 @@ json practice_log_json(const PracticeSession& session) {
     for (const PracticeItem& item : session.items()) exercises.push_back(item_json(item));
     return {{"schema", "qtutor-practice-log"},
             {"version", practice_log_version},
-            {"generator", "qtutor " QTUTOR_VERSION},
+            {"generator", std::string(program_version)},
             {"options",
              {{"seed", std::to_string(o.seed)},
               {"sections", o.sections},
