@@ -85,6 +85,7 @@ set(QTUTOR_TEST_DOCUMENTS_SOURCES
   render/test_html_documents.cpp
   render/test_prompt_renderer.cpp
   render/test_sheet_documents.cpp
+  render/test_sheet_job.cpp
   support/latex_compile.cpp
   support/run_process.cpp
   support/scratch_folder.cpp

@@ -36,6 +36,8 @@ set(QTUTOR_RENDER_SHEET_SOURCES
   sheet/katex_assets.cpp
   sheet/moodle_xml.cpp
   sheet/sheet_documents.cpp
+  sheet/sheet_job.cpp
+  sheet/sheet_sink.cpp
   sheet/template_set.cpp
 )
 
@@ -59,4 +61,5 @@ add_library(qtutor_render STATIC ${QTUTOR_RENDER_TEXT_SOURCES} ${QTUTOR_RENDER_P
             ${QTUTOR_RENDER_PICTURE_SOURCES} ${QTUTOR_RENDER_SHEET_SOURCES} ${QTUTOR_RENDER_KEY_SOURCES}
             ${QTUTOR_RENDER_REPORT_SOURCES} ${QTUTOR_RENDER_PRACTICE_SOURCES})
 # qtutor_version: the answer key and the practice log name the program that wrote them.
-target_link_libraries(qtutor_render PUBLIC qtutor_catalog qtutor_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE qtutor_templates qtutor_katex KainjowMustache::KainjowMustache qtutor_version qtutor_warnings)
+# Threads: the sheet job renders formats side by side.
+target_link_libraries(qtutor_render PUBLIC qtutor_catalog qtutor_core nlohmann_json::nlohmann_json fmt::fmt PRIVATE qtutor_templates qtutor_katex KainjowMustache::KainjowMustache Threads::Threads qtutor_version qtutor_warnings)

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "qtutor/core/generate/generator_spec.hpp"
+#include "qtutor/render/print/expr_printer.hpp"
+#include "qtutor/render/sheet/sheet_documents.hpp"
+#include "qtutor/render/sheet/sheet_sink.hpp"
+#include "qtutor/render/sheet/template_set.hpp"
+
+// The sheet use case: a class list and the sheet's options in, every
+// variant's and the class's files out, through a SheetSink. `qtutor sheet`,
+// the tests, the benchmark and the browser build all call run_sheet_job.
+namespace qtutor {
+
+// The formats a sheet is written in.
+enum class SheetFormat { Markdown, Latex, Pdf, Json, Html, Moodle };
+
+// The formats named md, tex, pdf, json, html and moodle (repeats allowed).
+// Throws qtutor::Error naming an unknown name and listing the known ones.
+std::set<SheetFormat> parse_sheet_formats(const std::vector<std::string>& names);
+
+// Whether a variant's formats are rendered side by side on worker threads
+// (only the calling thread writes) or one after another on the calling thread,
+// for builds without threads. Both give the same bytes.
+enum class SheetThreads { parallel, sequential };
+
+// The PDF of a LaTeX document, as bytes; `file` names the PDF in messages.
+// Throws qtutor::Error when compiling fails.
+using PdfCompiler = std::function<std::string(std::string_view latex, std::string_view file)>;
+
+// Called on the calling thread with done = 0 before the first variant, then
+// after each with the variant's label: its student id, or "sheet".
+using SheetProgress = std::function<void(std::size_t done, std::size_t total, std::string_view label)>;
+
+// What a sheet is made from, its options already read.
+struct SheetJobOptions {
+    std::set<SheetFormat> formats{SheetFormat::Markdown, SheetFormat::Latex, SheetFormat::Json};
+    std::vector<std::string> sections; // section selectors, as resolve_sections gives them
+    int count_per_section = 2;
+    std::uint64_t seed = 1;
+    Difficulty difficulty = Difficulty::Medium;
+    SheetHeader header; // header.pictures: the answer keys draw the rotations
+    PrintOptions print;
+    TemplateSet templates = TemplateSet::built_in();
+    std::string roster_name; // names the roster in messages (its file)
+    PdfCompiler compile_pdf; // required for SheetFormat::Pdf
+    SheetThreads threads = SheetThreads::parallel;
+};
+
+// Makes the sheet and returns how many files it wrote: one variant per student
+// of the roster, in a folder named by safe_file_name(id), with the exercises
+// of derive_seed(seed, id) and their solutions (without a roster, one variant
+// of `seed` in the sheet's folder), and each requested format's files of the
+// variants and of the class. Before any work, the sink is told every file
+// (SheetSink::reserve). Same inputs give the same bytes. Throws qtutor::Error
+// when two ids would share a folder, and what generating, solving, rendering,
+// compiling and the sink throw, leaving the sink with part of the files;
+// std::invalid_argument for pdf without compile_pdf.
+std::size_t run_sheet_job(const std::vector<StudentInfo>& roster, const SheetJobOptions& options, SheetSink& sink,
+                          const SheetProgress& progress = {});
+
+} // namespace qtutor
