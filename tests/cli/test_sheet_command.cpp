@@ -15,7 +15,10 @@
 #include <valijson/schema_parser.hpp>
 #include <valijson/validator.hpp>
 
+#include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/model/kind.hpp"
+#include "qtutor/render/sheet/sheet_job.hpp"
 #include "support/required_tool.hpp"
 #include "support/run_process.hpp"
 #include "support/scratch_folder.hpp"
@@ -90,6 +93,27 @@ TEST(SheetCommand, SameSeedGivesByteIdenticalFiles) {
     const auto ta = tree(a);
     ASSERT_EQ(ta.size(), 25U); // 2 students × (4 documents + 8 pictures) + the JSON key
     EXPECT_EQ(ta, tree(b));
+}
+
+// The command is the library's sheet job: the files on disk are the bytes the
+// job gives a sink in memory for the same options.
+TEST(SheetCommand, WritesWhatTheSheetJobMakes) {
+    const fs::path out = fresh_folder("job");
+    const fs::path roster = write_roster("job", "id,name\ns1,Ana\ns2,Wei\n");
+    ASSERT_EQ(sheet({"--out", out.string(), "--students", roster.string(), "--formats", "md,json", "--seed", "5",
+                     "--sections", "norm,rotate", "--count", "1", "--school", "Ünï"})
+                  .status,
+              0);
+    qtutor::SheetJobOptions options;
+    options.formats = {qtutor::SheetFormat::Markdown, qtutor::SheetFormat::Json};
+    options.sections = qtutor::resolve_sections({"norm", "rotate"}, qtutor::generator_spec());
+    options.count_per_section = 1;
+    options.seed = 5;
+    options.header = qtutor::SheetHeader{"Quaternions: homework", "Ünï", "", "", 1};
+    qtutor::MemorySheetSink sink;
+    // 2 students × (2 documents + 1 picture) + the key
+    EXPECT_EQ(qtutor::run_sheet_job({{"s1", "Ana"}, {"s2", "Wei"}}, options, sink), 7U);
+    EXPECT_EQ(tree(out), sink.files());
 }
 
 TEST(SheetCommand, SeedsAndStudentsGetDifferentExercises) {

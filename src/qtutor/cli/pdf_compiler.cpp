@@ -68,7 +68,7 @@ std::optional<fs::path> find_pdflatex() {
     return std::nullopt;
 }
 
-void compile_pdf(const fs::path& pdflatex, std::string_view latex, const fs::path& pdf) {
+std::string compile_pdf(const fs::path& pdflatex, std::string_view latex, std::string_view file) {
     const TemporaryFolder work;
     const fs::path source = work.path() / "document.tex";
     {
@@ -101,12 +101,13 @@ void compile_pdf(const fs::path& pdflatex, std::string_view latex, const fs::pat
     }
     const fs::path produced = work.path() / "document.pdf";
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(produced)) {
-        throw Error(fmt::format("pdflatex failed on {}: {}", pdf.filename().string(),
-                                first_error(work.path() / "document.log")));
+        throw Error(fmt::format("pdflatex failed on {}: {}", file, first_error(work.path() / "document.log")));
     }
-    std::error_code ec;
-    fs::copy_file(produced, pdf, fs::copy_options::overwrite_existing, ec);
-    if (ec) throw Error(fmt::format("cannot write {}: {}", pdf.string(), ec.message()));
+    std::ifstream in(produced, std::ios::binary);
+    if (!in) throw Error(fmt::format("cannot read the PDF pdflatex wrote for {}", file));
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return std::move(bytes).str();
 }
 
 } // namespace qtutor::cli

@@ -32,8 +32,9 @@ struct SheetOptions {
 // Adds the `sheet` subcommand to app; when chosen, runs it and stores its exit status in *status.
 void setup_sheet(CLI::App& app, int* status);
 
-// Generates, solves, renders and writes the sheet; all files or none. Throws
-// qtutor::Error for bad options, rosters, templates, or a failed pdflatex.
+// Reads the options and the roster, runs the sheet job (render/sheet/sheet_job.hpp)
+// and writes its files; all files or none. Throws qtutor::Error for bad
+// options, rosters, templates, existing files, or a failed pdflatex.
 int run_sheet(const SheetOptions& options);
 
 } // namespace qtutor::cli
