@@ -1,5 +1,6 @@
 // Google Benchmark of qtutor's hot paths: exact arithmetic, each solver with its steps, the
-// printers and renderers, the sheet documents and the JSON key, the answer reader and checker.
+// printers and renderers, the sheet documents, the JSON key and the whole sheet job, the
+// answer reader and checker.
 // Built with -DQTUTOR_BENCHMARKS=ON; scripts/bench runs it with the other figures.
 #include <sstream>
 #include <string>
@@ -24,6 +25,8 @@
 #include "qtutor/render/solution/latex_renderer.hpp"
 #include "qtutor/render/solution/markdown_renderer.hpp"
 #include "qtutor/render/sheet/sheet_documents.hpp"
+#include "qtutor/render/sheet/sheet_job.hpp"
+#include "qtutor/render/sheet/sheet_sink.hpp"
 #include "qtutor/render/sheet/template_set.hpp"
 #include "qtutor/render/solution/text_renderer.hpp"
 
@@ -147,26 +150,27 @@ BENCHMARK(BM_RenderJson);
 
 // ---- a student's sheet: 16 exercises as in scripts/bench's roster run ----
 
+const std::vector<std::string>& bench_sections() {
+    static const std::vector<std::string> sections = resolve_sections(
+        {"product", "rotate", "matrix", "inverse", "norm", "dot", "conjugate", "exp"}, generator_spec());
+    return sections;
+}
+
 const SheetVariant& bench_variant() {
     static const SheetVariant variant = [] {
-        const GeneratorSpec& spec = generator_spec();
-        const auto sections =
-            resolve_sections({"product", "rotate", "matrix", "inverse", "norm", "dot", "conjugate", "exp"}, spec);
         const std::uint64_t seed = derive_seed(1, "s0001");
         return SheetVariant{StudentInfo{"s0001", "Ana García"}, seed,
-                            solved_exercises(sections, 2, Difficulty::Medium, spec, seed)};
+                            solved_exercises(bench_sections(), 2, Difficulty::Medium, generator_spec(), seed)};
     }();
     return variant;
 }
 
 void BM_GenerateAndSolve16(benchmark::State& state) {
     const GeneratorSpec& spec = generator_spec();
-    const auto sections =
-        resolve_sections({"product", "rotate", "matrix", "inverse", "norm", "dot", "conjugate", "exp"}, spec);
     std::uint64_t n = 0;
     for (auto _ : state) {
         benchmark::DoNotOptimize(
-            solved_exercises(sections, 2, Difficulty::Medium, spec, derive_seed(1, std::to_string(++n))));
+            solved_exercises(bench_sections(), 2, Difficulty::Medium, spec, derive_seed(1, std::to_string(++n))));
     }
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 16);
 }
@@ -200,6 +204,22 @@ void BM_AnswerKeyJson(benchmark::State& state) {
     state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
 }
 BENCHMARK(BM_AnswerKeyJson);
+
+// The whole sheet job for that student in md, tex and json, the files kept in memory.
+void BM_SheetJob(benchmark::State& state, SheetThreads threads) {
+    SheetJobOptions options;
+    options.sections = bench_sections();
+    options.header = SheetHeader{"Homework 7", "", "", "", 1};
+    options.threads = threads;
+    const std::vector<StudentInfo> roster{{"s0001", "Ana García"}};
+    for (auto _ : state) {
+        MemorySheetSink sink;
+        benchmark::DoNotOptimize(run_sheet_job(roster, options, sink));
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 16);
+}
+BENCHMARK_CAPTURE(BM_SheetJob, parallel, SheetThreads::parallel)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SheetJob, sequential, SheetThreads::sequential)->UseRealTime();
 
 // ---- the answer reader and checker ----
 
