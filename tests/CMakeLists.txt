@@ -8,6 +8,7 @@ set(QTUTOR_TEST_CORE_SOURCES
   core/test_crosscheck_eigen.cpp
   core/test_exact.cpp
   core/test_properties.cpp
+  core/test_utf8.cpp
 )
 set(QTUTOR_TEST_CORE_SOLVER_SOURCES
   core/test_chapter_examples.cpp

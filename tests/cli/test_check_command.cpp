@@ -98,6 +98,16 @@ TEST(CheckCommand, ExitStatusFollowsTheVerdict) {
                            "          ^\n");
 }
 
+TEST(CheckCommand, TheCaretStandsRightAfterACombiningMark) {
+    // The label q̃ is three bytes but one column (U+0303 sits on the q): the caret
+    // stands right after the 3, where reading stopped, not a column further.
+    const auto r = check({"--key", product_key().key.string(), "--item", "product-1", "--answer", "q\u0303 = [1, 2, 3"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "qtutor: error: the answer cannot be read: expected ']' to close the bracket\n"
+                     "  q\u0303 = [1, 2, 3\n"
+                     "              ^\n");
+}
+
 TEST(CheckCommand, TheProductInTheWrongOrderIsNamed) {
     const ProductKey& k = product_key();
     const Quaternion& q1 = k.problem.quaternions.at(0);

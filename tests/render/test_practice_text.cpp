@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "qtutor/core/base/utf8.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/practice/practice_session.hpp"
 #include "qtutor/core/solve/solve.hpp"
@@ -14,7 +15,6 @@
 #include "qtutor/render/practice/practice_log.hpp"
 #include "qtutor/render/practice/practice_text.hpp"
 #include "qtutor/render/solution/text_renderer.hpp"
-#include "qtutor/render/text/text_width.hpp"
 #include "support/answer_text.hpp"
 
 namespace qtutor {

@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include "qtutor/core/base/utf8.hpp"
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/catalog/phrase_catalog.hpp"
 #include "qtutor/render/solution/solution_renderer.hpp"
-#include "qtutor/render/text/text_width.hpp"
 #include "render/solution_fixtures.hpp"
 #include "support/required_tool.hpp"
 

@@ -2,6 +2,7 @@
 # checking and practice. Standard library only. One list per folder (doc/ARCHITECTURE.md).
 set(QTUTOR_CORE_BASE_SOURCES
   base/random.cpp
+  base/utf8.cpp
 )
 
 set(QTUTOR_CORE_MATH_SOURCES

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/base/utf8.hpp"
 
 namespace qtutor {
 
@@ -51,15 +52,6 @@ constexpr std::array<Spelling, 9> latex_symbols{{
 
 // LaTeX commands the parser reads itself (fractions, unit vectors, matrix environments).
 constexpr std::array<std::string_view, 7> latex_commands{{"frac", "dfrac", "tfrac", "vec", "mathbf", "begin", "end"}};
-
-// The byte length of the UTF-8 sequence that starts with `lead`, or 0 if no sequence starts so.
-std::size_t utf8_length(unsigned char lead) {
-    if (lead < 0x80) return 1;
-    if ((lead & 0xE0) == 0xC0) return 2;
-    if ((lead & 0xF0) == 0xE0) return 3;
-    if ((lead & 0xF8) == 0xF0) return 4;
-    return 0;
-}
 
 class Lexer {
 public:
@@ -233,14 +225,13 @@ private:
     }
 
     [[noreturn]] void unexpected_character() const {
-        const auto lead = static_cast<unsigned char>(m_text[m_pos]);
-        const std::size_t length = utf8_length(lead);
-        if (length == 0 || m_pos + length > m_text.size()) {
+        const Utf8Char c = decode_utf8(m_text, m_pos);
+        if (!c.valid) {
             std::array<char, 8> hex{};
-            std::snprintf(hex.data(), hex.size(), "0x%02X", static_cast<unsigned>(lead));
+            std::snprintf(hex.data(), hex.size(), "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(m_text[m_pos])));
             fail("unexpected byte " + std::string(hex.data()) + " (not UTF-8 text)", m_pos);
         }
-        fail("unexpected character '" + std::string(m_text.substr(m_pos, length)) + "'", m_pos);
+        fail("unexpected character '" + std::string(m_text.substr(m_pos, c.size)) + "'", m_pos);
     }
 
     std::string_view m_text;

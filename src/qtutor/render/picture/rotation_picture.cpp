@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "qtutor/core/base/utf8.hpp"
 #include "qtutor/core/model/expr.hpp"
 #include "qtutor/core/math/quaternion.hpp"
 #include "qtutor/core/math/rotation.hpp"
@@ -271,22 +272,6 @@ Point2 anchor_fraction(LabelAnchor a) {
     return {0.5, 0.5};
 }
 
-// Characters of UTF-8 text that take room (combining marks such as the arrow of u⃗ do not).
-int visible_characters(const std::string& text) {
-    int count = 0;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        if ((c & 0xC0) == 0x80) continue;
-        // U+20D0–U+20FF (combining marks for symbols) start with E2 83 9x–BF.
-        if (c == 0xE2 && i + 2 < text.size() && static_cast<unsigned char>(text[i + 1]) == 0x83 &&
-            static_cast<unsigned char>(text[i + 2]) >= 0x90) {
-            continue;
-        }
-        ++count;
-    }
-    return count;
-}
-
 struct Box {
     Point2 min, max;
     bool overlaps(const Box& o) const {
@@ -295,7 +280,7 @@ struct Box {
 };
 
 Box label_box(const PictureLabel& label) {
-    const double width = 0.55 * font_size * visible_characters(label.text);
+    const double width = 0.55 * font_size * static_cast<double>(display_width(label.text));
     const double height = 1.1 * font_size;
     const Point2 f = anchor_fraction(label.anchor);
     const Point2 min{label.at.x - f.x * width, label.at.y - f.y * height};

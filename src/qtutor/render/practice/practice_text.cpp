@@ -136,9 +136,7 @@ std::string practice_verdict(const PracticeItem& item, const CheckResult& result
 
 std::string practice_unreadable(std::string_view text, const CheckResult& result) {
     std::string out = wrap_words("Cannot read that: " + result.message, "", 0, page_width);
-    const std::size_t at = std::min(result.position, text.size());
-    out += "  " + std::string(text) + "\n";
-    out += "  " + std::string(display_width(text.substr(0, at)), ' ') + "^\n";
+    out += text_with_caret(text, result.position);
     out += "That does not count; try again.\n";
     return out;
 }

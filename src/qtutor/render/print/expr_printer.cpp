@@ -5,10 +5,10 @@
 #include <memory>
 #include <stdexcept>
 
+#include "qtutor/core/base/utf8.hpp"
 #include "qtutor/render/print/latex_printer.hpp"
 #include "qtutor/render/print/linear_printer.hpp"
 #include "qtutor/render/print/print_support.hpp"
-#include "qtutor/render/text/text_width.hpp"
 
 namespace qtutor {
 

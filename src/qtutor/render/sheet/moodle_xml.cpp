@@ -11,6 +11,7 @@
 
 #include "qtutor/core/check/answer_checker.hpp"
 #include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/base/utf8.hpp"
 #include "qtutor/core/check/mistakes.hpp"
 #include "qtutor/render/print/answer_display.hpp"
 #include "qtutor/render/key/answer_key_json.hpp"
@@ -44,8 +45,12 @@ std::string html_field(std::string_view tag, std::string_view html, std::string_
 // A UTF-8 string cut to at most `limit` bytes at a character boundary.
 std::string cut_utf8(std::string text, std::size_t limit) {
     if (text.size() <= limit) return text;
-    std::size_t end = limit;
-    while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+    std::size_t end = 0;
+    while (end < text.size()) {
+        const std::size_t next = end + decode_utf8(text, end).size;
+        if (next > limit) break;
+        end = next;
+    }
     text.resize(end);
     return text + "\u2026";
 }
@@ -273,43 +278,16 @@ std::string xml_valid_text(std::string_view text) {
     static const std::string replacement = "\uFFFD";
     std::string out;
     out.reserve(text.size());
-    std::size_t i = 0;
-    while (i < text.size()) {
-        const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-        const unsigned char b = byte(i);
-        std::size_t length = 0;
-        std::uint32_t code = 0;
-        if (b < 0x80) {
-            length = 1;
-            code = b;
-        } else if (b >= 0xC2 && b <= 0xDF) {
-            length = 2;
-            code = b & 0x1Fu;
-        } else if (b >= 0xE0 && b <= 0xEF) {
-            length = 3;
-            code = b & 0x0Fu;
-        } else if (b >= 0xF0 && b <= 0xF4) {
-            length = 4;
-            code = b & 0x07u;
-        }
-        bool valid = length > 0 && i + length <= text.size();
-        for (std::size_t k = 1; valid && k < length; ++k) {
-            if ((byte(i + k) & 0xC0) != 0x80) valid = false;
-            else code = (code << 6) | (byte(i + k) & 0x3Fu);
-        }
-        // Overlong forms, surrogates and code points past U+10FFFF are not UTF-8.
-        if (valid && length == 3 && (code < 0x800 || (code >= 0xD800 && code <= 0xDFFF))) valid = false;
-        if (valid && length == 4 && (code < 0x10000 || code > 0x10FFFF)) valid = false;
+    for_each_codepoint(text, [&](const Utf8Char& c, std::size_t at) {
+        const char32_t code = c.code;
         const bool allowed =
-            valid && (code >= 0x20 || code == 0x09 || code == 0x0A || code == 0x0D) && code != 0xFFFE && code != 0xFFFF;
+            c.valid && (code >= 0x20 || code == 0x09 || code == 0x0A || code == 0x0D) && code != 0xFFFE && code != 0xFFFF;
         if (allowed) {
-            out.append(text.substr(i, length));
-            i += length;
+            out.append(text.substr(at, c.size));
         } else {
             out += replacement;
-            i += valid ? length : 1;
         }
-    }
+    });
     return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "qtutor/core/base/utf8.hpp"
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/render/print/answer_display.hpp"
 #include "qtutor/render/text/text_width.hpp"

@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "qtutor/core/base/utf8.hpp"
+
 namespace qtutor {
 
 std::string safe_file_name(std::string_view text) {
@@ -9,22 +11,17 @@ std::string safe_file_name(std::string_view text) {
     std::string out;
     std::size_t i = 0;
     while (i < text.size()) {
-        const auto lead = static_cast<unsigned char>(text[i]);
-        // Whole UTF-8 sequences are kept (names in any script); a broken one becomes '_'.
-        std::size_t length = lead < 0x80 ? 1 : lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 0;
-        bool valid = length > 0 && i + length <= text.size();
-        for (std::size_t k = 1; valid && k < length; ++k) {
-            valid = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
-        }
+        // Whole UTF-8 characters are kept (names in any script); a byte that is not UTF-8 becomes '_'.
+        const Utf8Char c = decode_utf8(text, i);
         std::string_view piece = "_";
-        if (valid && length > 1) {
-            piece = text.substr(i, length);
-        } else if (valid && (std::isalnum(lead) || lead == '-' || lead == '_' || lead == '.')) {
+        if (c.valid && c.size > 1) {
+            piece = text.substr(i, c.size);
+        } else if (c.valid && (std::isalnum(static_cast<int>(c.code)) || c.code == '-' || c.code == '_' || c.code == '.')) {
             piece = text.substr(i, 1);
         }
         if (out.size() + piece.size() > max_bytes) break;
         out += piece;
-        i += valid ? length : 1;
+        i += c.size;
     }
     // No hidden files, no names that read as options, never empty.
     if (out.empty() || out.front() == '.' || out.front() == '-') out.insert(out.begin(), '_');

@@ -4,20 +4,17 @@
 #include <array>
 #include <cstdint>
 
+#include "qtutor/core/base/utf8.hpp"
+
 namespace qtutor {
 
 namespace {
 
-// One UTF-8 code point at text[i]; advances i. Invalid bytes come back one at a time.
+// The code point at text[i]; advances i. A byte that is not UTF-8 is U+FFFD, copied as it is.
 char32_t next_code_point(std::string_view text, std::size_t& i) {
-    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-    const unsigned char lead = byte(i);
-    int length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 1;
-    if (i + static_cast<std::size_t>(length) > text.size()) length = 1;
-    char32_t cp = length == 1 ? lead : length == 2 ? (lead & 0x1F) : length == 3 ? (lead & 0x0F) : (lead & 0x07);
-    for (int k = 1; k < length; ++k) cp = (cp << 6) | (byte(i + static_cast<std::size_t>(k)) & 0x3F);
-    i += static_cast<std::size_t>(length);
-    return cp;
+    const Utf8Char c = decode_utf8(text, i);
+    i += c.size;
+    return c.code;
 }
 
 struct MathChar {

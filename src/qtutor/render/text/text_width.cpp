@@ -1,31 +1,11 @@
 #include "qtutor/render/text/text_width.hpp"
 
+#include <algorithm>
 #include <vector>
 
+#include "qtutor/core/base/utf8.hpp"
+
 namespace qtutor {
-
-namespace {
-
-bool is_combining(char32_t cp) {
-    return (cp >= 0x0300 && cp <= 0x036F) || (cp >= 0x20D0 && cp <= 0x20FF) || (cp >= 0xFE20 && cp <= 0xFE2F);
-}
-
-} // namespace
-
-std::size_t display_width(std::string_view text) {
-    std::size_t width = 0;
-    std::size_t i = 0;
-    while (i < text.size()) {
-        const auto lead = static_cast<unsigned char>(text[i]);
-        std::size_t length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 1;
-        if (i + length > text.size()) length = 1;
-        char32_t cp = length == 1 ? lead : length == 2 ? (lead & 0x1Fu) : length == 3 ? (lead & 0x0Fu) : (lead & 0x07u);
-        for (std::size_t k = 1; k < length; ++k) cp = (cp << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3Fu);
-        if (!is_combining(cp)) ++width;
-        i += length;
-    }
-    return width;
-}
 
 std::string wrap_words(std::string_view text, std::string_view first_prefix, std::size_t indent, std::size_t width) {
     std::vector<std::string_view> words;
@@ -57,6 +37,11 @@ std::string wrap_words(std::string_view text, std::string_view first_prefix, std
     }
     out += '\n';
     return out;
+}
+
+std::string text_with_caret(std::string_view text, std::size_t position) {
+    const std::size_t column = display_width(text.substr(0, std::min(position, text.size())));
+    return "  " + std::string(text) + "\n  " + std::string(column, ' ') + "^\n";
 }
 
 } // namespace qtutor
