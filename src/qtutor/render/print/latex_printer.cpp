@@ -15,31 +15,11 @@ namespace qtutor::detail {
 
 namespace {
 
-
 // "…\pi" ends with a control word, which would swallow a following letter.
 bool ends_with_control_word(const std::string& text) {
     std::size_t i = text.size();
     while (i > 0 && is_letter(text[i - 1])) --i;
     return i < text.size() && i > 0 && text[i - 1] == '\\';
-}
-
-std::string wrap(const std::string& text) { return "(" + text + ")"; }
-
-bool parens_power_base(const Piece& p) { return p.negative || p.form != Form::Atom; }
-
-bool parens_factor(const Piece& p, bool first) {
-    if (p.negative && !first) return true;
-    switch (p.form) {
-    case Form::Sum:
-    case Form::Relation:
-    case Form::Explicit: return true;
-    case Form::Negated: return !first;
-    default: return false;
-    }
-}
-
-bool parens_negate_child(const Piece& p) {
-    return p.negative || p.form == Form::Sum || p.form == Form::Relation || p.form == Form::Negated;
 }
 
 class LatexPrinter {
@@ -60,10 +40,10 @@ public:
         case ExprKind::Negate: return negate(node);
         case ExprKind::Product: return product(node, top);
         case ExprKind::Fraction: return fraction(node);
-        case ExprKind::Sqrt: return {"\\sqrt{" + inner(node) + "}", Form::Root};
+        case ExprKind::Sqrt: return sqrt(node);
         case ExprKind::Power: return power(node);
         case ExprKind::Apply: return apply(node);
-        case ExprKind::Paren: return {wrap(inner(node))};
+        case ExprKind::Paren: return {in_parens(inner(node))};
         case ExprKind::Degrees: return degrees(node);
         case ExprKind::Norm: return {"\\|" + inner(node) + "\\|"};
         case ExprKind::Abs: return {"|" + inner(node) + "|"};
@@ -179,16 +159,16 @@ private:
             const Expr& term = child(node, i);
             if (i == 0) {
                 const Piece first = print(term, false);
-                piece.text = first.form == Form::Relation ? wrap(first.text) : first.text;
+                piece.text = parenthesize(first, Place::FirstTerm, Printer::Latex);
                 piece.negative = first.negative && first.form != Form::Relation;
                 continue;
             }
             if (auto magnitude = subtracted_magnitude(term)) {
                 const Piece rest = print(*magnitude, false);
-                piece.text += " - " + (parens_negate_child(rest) ? wrap(rest.text) : rest.text);
+                piece.text += " - " + parenthesize(rest, Place::NegateOperand, Printer::Latex);
             } else {
                 const Piece rest = print(term, false);
-                piece.text += " + " + (rest.negative || rest.form == Form::Relation ? wrap(rest.text) : rest.text);
+                piece.text += " + " + parenthesize(rest, Place::AddedTerm, Printer::Latex);
             }
         }
         return piece;
@@ -196,7 +176,7 @@ private:
 
     Piece negate(const ExprNode& node) {
         const Piece p = print(child(node, 0), false);
-        return {"-" + (parens_negate_child(p) ? wrap(p.text) : p.text), Form::Negated, true};
+        return {"-" + parenthesize(p, Place::NegateOperand, Printer::Latex), Form::Negated, true};
     }
 
     // Juxtaposed pieces: 2\,3 between numbers, a space after a control word before a letter.
@@ -231,12 +211,13 @@ private:
         const std::string_view joiner = node.product_style == ProductStyle::Dot      ? " \\cdot "
                                         : node.product_style == ProductStyle::Bullet ? " \\bullet "
                                                                                      : " \\times ";
+        const Place place = implicit ? Place::ImplicitFactor : Place::ExplicitFactor;
         Piece out{"", implicit ? Form::Implicit : Form::Explicit};
         Piece previous;
         for (std::size_t i = 0; i < factors.size(); ++i) {
             if (!factors[i]) throw std::logic_error("expression tree: a product lacks a factor");
             Piece p = print(factors[i], false);
-            if (parens_factor(p, i == 0)) p = Piece{wrap(p.text)};
+            if (needs_parens(p, place, Printer::Latex, i == 0, i + 1 == factors.size())) p = Piece{in_parens(p.text)};
             if (i > 0) out.text += implicit ? separator(previous, p) : std::string(joiner);
             out.text += p.text;
             previous = std::move(p);
@@ -256,15 +237,19 @@ private:
             sign = true;
             top = *magnitude;
         }
-        const std::string above = print(top, false).text;
-        const std::string below = print(child(node, 1), false).text;
+        const std::string above = parenthesize(print(top, false), Place::Numerator, Printer::Latex);
+        const std::string below = parenthesize(print(child(node, 1), false), Place::Denominator, Printer::Latex);
         return {(sign ? "-" : "") + ("\\frac{" + above + "}{" + below + "}"), Form::Slash, sign};
+    }
+
+    Piece sqrt(const ExprNode& node) {
+        return {"\\sqrt{" + parenthesize(print(child(node, 0), false), Place::Radicand, Printer::Latex) + "}", Form::Root};
     }
 
     Piece power(const ExprNode& node) {
         const Piece base = print(child(node, 0), false);
         const std::string exponent = print(child(node, 1), false).text;
-        return {(parens_power_base(base) ? wrap(base.text) : base.text) + "^{" + exponent + "}", Form::Power};
+        return {parenthesize(base, Place::PowerBase, Printer::Latex) + "^{" + exponent + "}", Form::Power};
     }
 
     Piece apply(const ExprNode& node) {
@@ -286,8 +271,8 @@ private:
         ++m_degrees_depth;
         const Piece p = print(child(node, 0), false);
         --m_degrees_depth;
-        const bool atom = p.form == Form::Atom;
-        return {(atom ? p.text : wrap(p.text)) + "^{\\circ}", Form::Atom, atom && p.negative};
+        const bool parens = needs_parens(p, Place::DegreesValue, Printer::Latex);
+        return {(parens ? in_parens(p.text) : p.text) + "^{\\circ}", Form::Atom, !parens && p.negative};
     }
 
     std::string_view relation(Relation r) const {

@@ -7,7 +7,6 @@
 #include <utility>
 #include <vector>
 
-
 #include "qtutor/render/print/number_layout.hpp"
 #include "qtutor/render/print/print_support.hpp"
 
@@ -54,57 +53,6 @@ std::optional<std::string> map_script(std::string_view text, const std::array<Sc
 
 bool is_alnum(char c) { return is_digit(c) || is_letter(c); }
 
-std::string wrap(const std::string& text) { return "(" + text + ")"; }
-
-// Where a piece sits decides whether it needs parentheses.
-bool parens_power_base(const Piece& p) { return p.negative || p.form != Form::Atom; }
-
-bool parens_implicit_factor(const Piece& p, bool first, bool last) {
-    if (p.negative && !first) return true;
-    switch (p.form) {
-    case Form::Sum:
-    case Form::Relation:
-    case Form::Explicit:
-    case Form::Slash:
-    case Form::Coefficient: return true;
-    case Form::Root: return !last;
-    case Form::Negated: return !first;
-    default: return false;
-    }
-}
-
-bool parens_explicit_factor(const Piece& p, bool first) {
-    if (p.negative && !first) return true;
-    switch (p.form) {
-    case Form::Sum:
-    case Form::Relation:
-    case Form::Explicit:
-    case Form::Slash: return true;
-    case Form::Negated: return !first;
-    default: return false;
-    }
-}
-
-bool parens_numerator(const Piece& p) {
-    if (p.negative) return true;
-    switch (p.form) {
-    case Form::Atom:
-    case Form::Root:
-    case Form::Power:
-    case Form::Coefficient:
-    case Form::Implicit: return false;
-    default: return true;
-    }
-}
-
-bool parens_denominator(const Piece& p) {
-    return p.negative || !(p.form == Form::Atom || p.form == Form::Root || p.form == Form::Power);
-}
-
-bool parens_negate_child(const Piece& p) {
-    return p.negative || p.form == Form::Sum || p.form == Form::Relation || p.form == Form::Negated;
-}
-
 class LinearPrinter {
 public:
     LinearPrinter(const LinearTokens& tokens, const PrintOptions& options) : m_tokens(tokens), m_options(options) {}
@@ -125,7 +73,7 @@ public:
         case ExprKind::Sqrt: return root(node);
         case ExprKind::Power: return power(node);
         case ExprKind::Apply: return apply(node);
-        case ExprKind::Paren: return {wrap(print(child(node, 0)).text)};
+        case ExprKind::Paren: return {in_parens(print(child(node, 0)).text)};
         case ExprKind::Degrees: return degrees(node);
         case ExprKind::Norm: return {std::string(m_tokens.norm) + print(child(node, 0)).text + std::string(m_tokens.norm)};
         case ExprKind::Abs: return {"|" + print(child(node, 0)).text + "|"};
@@ -177,7 +125,7 @@ private:
         if (layout.denominator_radicand > 1) {
             const std::string below = surd(layout.denominator, layout.denominator_radicand);
             piece.text = sign + std::to_string(layout.numerator[0].coefficient) + "/" +
-                         (layout.denominator == 1 ? below : wrap(below));
+                         (layout.denominator == 1 ? below : in_parens(below));
             piece.form = Form::Slash;
             return piece;
         }
@@ -188,7 +136,7 @@ private:
             top += surd(term.coefficient, term.radicand);
         }
         if (layout.denominator > 1) {
-            piece.text = sign + (layout.numerator.size() > 1 ? wrap(top) : top) + "/" + std::to_string(layout.denominator);
+            piece.text = sign + (layout.numerator.size() > 1 ? in_parens(top) : top) + "/" + std::to_string(layout.denominator);
             piece.form = Form::Slash;
         } else {
             piece.text = sign + top;
@@ -264,7 +212,7 @@ private:
             if (r > 0) out += "; ";
             for (int c = 0; c < node.columns; ++c) {
                 const std::string text = cell(r, c);
-                out += (c > 0 ? " " : "") + (text.find(' ') == std::string::npos ? text : wrap(text));
+                out += (c > 0 ? " " : "") + (text.find(' ') == std::string::npos ? text : in_parens(text));
             }
         }
         if (node.sign_row) {
@@ -281,18 +229,17 @@ private:
             const Expr& term = child(node, i);
             if (i == 0) {
                 const Piece first = print(term);
-                piece.text = first.form == Form::Relation ? wrap(first.text) : first.text;
+                piece.text = parenthesize(first, Place::FirstTerm, Printer::Linear);
                 piece.negative = first.negative && first.form != Form::Relation;
                 piece.starts_word = first.starts_word;
                 continue;
             }
             if (auto magnitude = subtracted_magnitude(term)) {
                 const Piece rest = print(*magnitude);
-                piece.text += " " + minus() + " " + (parens_negate_child(rest) ? wrap(rest.text) : rest.text);
+                piece.text += " " + minus() + " " + parenthesize(rest, Place::NegateOperand, Printer::Linear);
             } else {
                 const Piece rest = print(term);
-                const bool parens = rest.negative || rest.form == Form::Relation;
-                piece.text += " + " + (parens ? wrap(rest.text) : rest.text);
+                piece.text += " + " + parenthesize(rest, Place::AddedTerm, Printer::Linear);
             }
         }
         return piece;
@@ -300,7 +247,7 @@ private:
 
     Piece negate(const ExprNode& node) {
         const Piece inner = print(child(node, 0));
-        return {minus() + (parens_negate_child(inner) ? wrap(inner.text) : inner.text), Form::Negated, true};
+        return {minus() + parenthesize(inner, Place::NegateOperand, Printer::Linear), Form::Negated, true};
     }
 
     // Whether two juxtaposed pieces would run together without a space.
@@ -329,15 +276,14 @@ private:
         std::string_view joiner = node.product_style == ProductStyle::Dot      ? m_tokens.dot
                                   : node.product_style == ProductStyle::Bullet ? m_tokens.bullet
                                                                                : m_tokens.cross;
+        const Place place = implicit ? Place::ImplicitFactor : Place::ExplicitFactor;
         Piece out{"", implicit ? Form::Implicit : Form::Explicit};
         Piece previous;
         for (std::size_t i = 0; i < factors.size(); ++i) {
             if (!factors[i]) throw std::logic_error("expression tree: a product lacks a factor");
             Piece p = print(factors[i]);
             const bool first = i == 0;
-            const bool last = i + 1 == factors.size();
-            const bool parens = implicit ? parens_implicit_factor(p, first, last) : parens_explicit_factor(p, first);
-            if (parens) p = Piece{wrap(p.text)};
+            if (needs_parens(p, place, Printer::Linear, first, i + 1 == factors.size())) p = Piece{in_parens(p.text)};
             if (first) {
                 out.starts_word = p.starts_word && !sign;
             } else if (implicit) {
@@ -379,27 +325,28 @@ private:
         }
         const Piece above = print(top);
         const Piece below = print(child(node, 1));
+        const bool parens_above = needs_parens(above, Place::Numerator, Printer::Linear);
         Piece out;
-        out.text = (sign ? minus() : "") + (parens_numerator(above) ? wrap(above.text) : above.text) + "/" +
-                   (parens_denominator(below) ? wrap(below.text) : below.text);
+        out.text = (sign ? minus() : "") + (parens_above ? in_parens(above.text) : above.text) + "/" +
+                   parenthesize(below, Place::Denominator, Printer::Linear);
         out.form = Form::Slash;
         out.negative = sign;
-        out.starts_word = !sign && above.starts_word && !parens_numerator(above);
+        out.starts_word = !sign && above.starts_word && !parens_above;
         return out;
     }
 
     Piece root(const ExprNode& node) {
         const Piece inner = print(child(node, 0));
         if (!m_tokens.unicode) return {std::string(m_tokens.root) + "(" + inner.text + ")", Form::Atom, false, true};
-        const bool parens = inner.negative || inner.form != Form::Atom;
-        return {std::string(m_tokens.root) + (parens ? wrap(inner.text) : inner.text), Form::Root};
+        return {std::string(m_tokens.root) + parenthesize(inner, Place::Radicand, Printer::Linear), Form::Root};
     }
 
     Piece power(const ExprNode& node) {
         const Piece base = print(child(node, 0));
+        const bool parens = needs_parens(base, Place::PowerBase, Printer::Linear);
         Piece out;
-        out.text = parens_power_base(base) ? wrap(base.text) : base.text;
-        out.starts_word = base.starts_word && !parens_power_base(base);
+        out.text = parens ? in_parens(base.text) : base.text;
+        out.starts_word = base.starts_word && !parens;
         const Expr& exponent = child(node, 1);
         if (auto k = integer_exponent(exponent)) {
             out.text += superscript(std::to_string(*k));
@@ -430,9 +377,10 @@ private:
         ++m_degrees_depth;
         const Piece inner = print(child(node, 0));
         --m_degrees_depth;
+        const bool parens = needs_parens(inner, Place::DegreesValue, Printer::Linear);
         Piece out;
-        out.text = (inner.form == Form::Atom ? inner.text : wrap(inner.text)) + std::string(m_tokens.degree);
-        out.negative = inner.negative && inner.form == Form::Atom;
+        out.text = (parens ? in_parens(inner.text) : inner.text) + std::string(m_tokens.degree);
+        out.negative = inner.negative && !parens;
         out.form = m_tokens.unicode ? Form::Atom : Form::Coefficient;
         return out;
     }

@@ -34,6 +34,34 @@ struct Piece {
     bool ends_word = false;   // ends with words
 };
 
+// Where a piece is printed, as the table of parentheses knows it.
+enum class Place {
+    PowerBase,      // x in x², (1 + i)⁻¹
+    Radicand,       // x in √x
+    ImplicitFactor, // a factor of 2v⃗, (1/2)v̂
+    ExplicitFactor, // a factor of a · b, a × b
+    Numerator,      // a in a/b
+    Denominator,    // b in a/b
+    NegateOperand,  // x in −x, and a term after " − " in a sum
+    FirstTerm,      // the first term of a sum
+    AddedTerm,      // a term after " + "
+    DegreesValue,   // x in x°
+};
+
+// The columns of the table: the linear printer (Unicode and ASCII) and LaTeX,
+// whose braces group fractions and roots without parentheses.
+enum class Printer { Linear, Latex };
+
+// Whether a piece needs parentheses in a place, from the one table in
+// print_support.cpp. first and last say where a factor stands in its product.
+bool needs_parens(const Piece& piece, Place place, Printer printer, bool first = false, bool last = false);
+
+// "(text)".
+std::string in_parens(const std::string& text);
+
+// The piece's text, in parentheses when needs_parens says so.
+std::string parenthesize(const Piece& piece, Place place, Printer printer);
+
 // A symbol base both printers write as a Greek letter: theta → θ / \theta.
 struct GreekLetter {
     std::string_view name;
