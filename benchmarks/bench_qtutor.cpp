@@ -151,7 +151,7 @@ const SheetVariant& bench_variant() {
         const GeneratorSpec& spec = generator_spec();
         const auto sections =
             resolve_sections({"product", "rotate", "matrix", "inverse", "norm", "dot", "conjugate", "exp"}, spec);
-        SheetVariant v{StudentInfo{"s0001", "Ana García"}, derive_seed(1, "s0001"), {}};
+        SheetVariant v{Student{"s0001", "Ana García"}, derive_seed(1, "s0001"), {}};
         for (auto& e : generate_exercises(sections, 2, Difficulty::Medium, spec, v.seed)) {
             Solution s = solve(e.problem);
             v.items.push_back({std::move(e), std::move(s)});

@@ -19,7 +19,7 @@ namespace qtutor::testing {
 inline const std::string hostile_name = "O'Brien & Co. \\input{x} $50 #1 50% ~_^{}";
 
 inline SheetVariant make_variant(Difficulty difficulty, std::uint64_t seed, int count_per_section,
-                                 std::optional<StudentInfo> student = std::nullopt,
+                                 std::optional<Student> student = std::nullopt,
                                  const std::vector<std::string>& sections = {"all"}) {
     const GeneratorSpec& spec = generator_spec();
     SheetVariant variant{std::move(student), seed, {}};

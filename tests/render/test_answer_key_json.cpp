@@ -70,8 +70,8 @@ struct TwoStudentKey {
 
 TwoStudentKey two_student_key(Difficulty difficulty, std::uint64_t seed) {
     TwoStudentKey key;
-    key.variants.push_back(make_variant(difficulty, derive_seed(seed, "s1"), 2, StudentInfo{"s1", "Ada Lovelace"}));
-    key.variants.push_back(make_variant(difficulty, derive_seed(seed, "s2"), 2, StudentInfo{"s2", hostile_name}));
+    key.variants.push_back(make_variant(difficulty, derive_seed(seed, "s1"), 2, Student{"s1", "Ada Lovelace"}));
+    key.variants.push_back(make_variant(difficulty, derive_seed(seed, "s2"), 2, Student{"s2", hostile_name}));
     std::ostringstream out;
     AnswerKeyWriter writer(out, sheet_info(seed, std::string(difficulty_name(difficulty)), 2));
     for (const auto& v : key.variants) writer.add(v);
@@ -249,7 +249,7 @@ TEST(AnswerKeyJson, BytesThatAreNotUtf8AreReplaced) {
     SheetInfo info = sheet_info(1, "easy", 1);
     info.header.title = "Caf\xe9";
     AnswerKeyWriter writer(out, info);
-    writer.add(make_variant(Difficulty::Easy, 1, 1, StudentInfo{"x\xff", "Jos\xe9"}, {"norm"}));
+    writer.add(make_variant(Difficulty::Easy, 1, 1, Student{"x\xff", "Jos\xe9"}, {"norm"}));
     writer.finish();
     const json document = json::parse(out.str());
     EXPECT_EQ(document.at("title"), "Caf\uFFFD");

@@ -76,7 +76,7 @@ std::vector<std::string> math_elements(const Solution& solution, const PrintOpti
     return out;
 }
 
-SheetVariant all_sections(std::uint64_t seed, std::optional<StudentInfo> student = std::nullopt) {
+SheetVariant all_sections(std::uint64_t seed, std::optional<Student> student = std::nullopt) {
     return make_variant(Difficulty::Medium, seed, 1, std::move(student));
 }
 
@@ -168,7 +168,7 @@ TEST(HtmlDocuments, HostileTextIsShownAsTextNeverAsMarkup) {
     header.title = hostile_html;
     header.school = hostile_html;
     const SheetVariant variant =
-        make_variant(Difficulty::Easy, 7, 1, StudentInfo{"id\"><b>1", hostile_html}, {"norm", "rotation", "matrix"});
+        make_variant(Difficulty::Easy, 7, 1, Student{"id\"><b>1", hostile_html}, {"norm", "rotation", "matrix"});
     for (const std::string& page : {render_worksheet(header, variant, DocumentFormat::Html, templates),
                                     render_answer_key(header, variant, DocumentFormat::Html, templates)}) {
         EXPECT_EQ(page.find("<script>alert"), std::string::npos);
@@ -239,7 +239,7 @@ TEST(HtmlDocuments, AnswerKeyHoldsEveryFormulaAsTexInAMathElement) {
 
 TEST(HtmlDocuments, WorksheetHasRoomToWorkAndNoSolutions) {
     const TemplateSet templates = TemplateSet::built_in();
-    const SheetVariant variant = all_sections(5, StudentInfo{"s-17", "Ada Lovelace"});
+    const SheetVariant variant = all_sections(5, Student{"s-17", "Ada Lovelace"});
     const std::string page = render_worksheet(sample_header(), variant, DocumentFormat::Html, templates);
     const std::string markup = without_scripts_and_styles(page);
     EXPECT_TRUE(page.starts_with("<!DOCTYPE html>\n<html lang=\"en\">\n")) << page.substr(0, 60);

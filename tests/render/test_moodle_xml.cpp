@@ -38,8 +38,8 @@ std::string write_bank(const SheetHeader& header, const std::vector<SheetVariant
 }
 
 std::vector<SheetVariant> class_variants(Difficulty difficulty = Difficulty::Medium, int count = 2) {
-    return {make_variant(difficulty, 11, count, StudentInfo{"s01", "Ana García"}),
-            make_variant(difficulty, 12, count, StudentInfo{"s02", "Wei Chen"})};
+    return {make_variant(difficulty, 11, count, Student{"s01", "Ana García"}),
+            make_variant(difficulty, 12, count, Student{"s02", "Wei Chen"})};
 }
 
 struct Parsed {
@@ -338,7 +338,7 @@ TEST(MoodleXml, RotationQuestionsSayWhichSignOfQIsExpected) {
 TEST(MoodleXml, HostileTitlesAndNamesSurvive) {
     SheetHeader header = sample_header();
     header.title = "Homework " + hostile + " 1/2";
-    const auto variant = make_variant(Difficulty::Easy, 3, 1, StudentInfo{"id" + hostile, hostile + "\xff\x01 Zoë"},
+    const auto variant = make_variant(Difficulty::Easy, 3, 1, Student{"id" + hostile, hostile + "\xff\x01 Zoë"},
                                       {"norm", "product"});
     const std::string xml = write_bank(header, {variant});
     const auto parsed = parse(xml);

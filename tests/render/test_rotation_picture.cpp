@@ -421,7 +421,7 @@ TEST(AnswerKeyPictures, PlannedFilesAreTheFilesWritten) {
 TEST(AnswerKeyPictures, LatexKeyWithPicturesCompiles) {
     const auto program = qtutor::testing::find_on_path("pdflatex");
     QTUTOR_REQUIRE_TOOL(program.has_value(), "pdflatex");
-    const SheetVariant variant = make_variant(Difficulty::Hard, 3, 2, StudentInfo{"s1", "Ada"}, rotation_sections);
+    const SheetVariant variant = make_variant(Difficulty::Hard, 3, 2, Student{"s1", "Ada"}, rotation_sections);
     const std::string tex = render_answer_key(sample_header(), variant, DocumentFormat::Latex, TemplateSet::built_in());
     ASSERT_EQ(count_of(tex, "\\begin{tikzpicture}"), 8);
     const auto run = qtutor::testing::compile_latex(*program, tex, "pictures-answer-key");

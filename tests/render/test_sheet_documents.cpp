@@ -50,7 +50,7 @@ SheetHeader hostile_header() {
 }
 
 SheetVariant hostile_variant() {
-    return make_variant(Difficulty::Easy, 7, 1, StudentInfo{"#1_~x", hostile_name}, {"norm", "rotation", "matrix"});
+    return make_variant(Difficulty::Easy, 7, 1, Student{"#1_~x", hostile_name}, {"norm", "rotation", "matrix"});
 }
 
 std::optional<fs::path> pdflatex() { return qtutor::testing::find_on_path("pdflatex"); }
@@ -83,21 +83,21 @@ TEST(SheetDocuments, SameInputsGiveIdenticalBytes) {
     const SheetHeader header = sample_header();
     for (const DocumentFormat format : {DocumentFormat::Markdown, DocumentFormat::Latex}) {
         // Two variants generated and solved independently from the same seed.
-        const SheetVariant a = make_variant(Difficulty::Medium, 42, 2, StudentInfo{"s1", "Ada"});
-        const SheetVariant b = make_variant(Difficulty::Medium, 42, 2, StudentInfo{"s1", "Ada"});
+        const SheetVariant a = make_variant(Difficulty::Medium, 42, 2, Student{"s1", "Ada"});
+        const SheetVariant b = make_variant(Difficulty::Medium, 42, 2, Student{"s1", "Ada"});
         EXPECT_EQ(render_worksheet(header, a, format, templates), render_worksheet(header, b, format, templates));
         EXPECT_EQ(render_answer_key(header, a, format, templates), render_answer_key(header, b, format, templates));
-        const SheetVariant other = make_variant(Difficulty::Medium, 43, 2, StudentInfo{"s1", "Ada"});
+        const SheetVariant other = make_variant(Difficulty::Medium, 43, 2, Student{"s1", "Ada"});
         EXPECT_NE(render_answer_key(header, a, format, templates), render_answer_key(header, other, format, templates));
     }
-    const std::vector<SheetVariant> variants{make_variant(Difficulty::Easy, 1, 1, StudentInfo{"a", "A"}),
-                                             make_variant(Difficulty::Easy, 2, 1, StudentInfo{"b", "B"})};
+    const std::vector<SheetVariant> variants{make_variant(Difficulty::Easy, 1, 1, Student{"a", "A"}),
+                                             make_variant(Difficulty::Easy, 2, 1, Student{"b", "B"})};
     EXPECT_EQ(render_combined_worksheets(header, variants, templates), render_combined_worksheets(header, variants, templates));
 }
 
 TEST(SheetDocuments, MarkdownWorksheetHasHeaderLinesAndNumberedExercises) {
     const TemplateSet templates = TemplateSet::built_in();
-    const SheetVariant variant = make_variant(Difficulty::Easy, 5, 2, StudentInfo{"s-17", "Ada Lovelace"});
+    const SheetVariant variant = make_variant(Difficulty::Easy, 5, 2, Student{"s-17", "Ada Lovelace"});
     const std::size_t n = variant.items.size();
     ASSERT_EQ(n, 28U); // 14 sections, 2 each
     const std::string md = render_worksheet(sample_header(), variant, DocumentFormat::Markdown, templates);
@@ -138,7 +138,7 @@ TEST(SheetDocuments, WorksheetWithoutStudentHasBlankLines) {
 
 TEST(SheetDocuments, AnswerKeysHoldEveryWorkedSolution) {
     const TemplateSet templates = TemplateSet::built_in();
-    const SheetVariant variant = make_variant(Difficulty::Hard, 9, 1, StudentInfo{"s-2", "Grace"});
+    const SheetVariant variant = make_variant(Difficulty::Hard, 9, 1, Student{"s-2", "Grace"});
     const std::string md = render_answer_key(sample_header(), variant, DocumentFormat::Markdown, templates);
     const std::string tex = render_answer_key(sample_header(), variant, DocumentFormat::Latex, templates);
     EXPECT_NE(md.find("# Quaternions: homework 3 \u2014 answer key\n"), std::string::npos);
@@ -233,7 +233,7 @@ TEST(SheetDocuments, HostileLatexCompilesAndPrintsTheNameAsWritten) {
 
 TEST(SheetDocuments, CombinedWorksheetsGiveEachStudentTheirOwnPages) {
     const TemplateSet templates = TemplateSet::built_in();
-    const std::vector<StudentInfo> students{{"s1", "Ada"}, {"s2", "Grace"}, {"s3", "Emmy"}};
+    const std::vector<Student> students{{"s1", "Ada"}, {"s2", "Grace"}, {"s3", "Emmy"}};
     std::vector<SheetVariant> variants;
     for (std::size_t i = 0; i < students.size(); ++i) {
         variants.push_back(make_variant(Difficulty::Medium, 100 + i, 1, students[i], {"norm", "product"}));
@@ -305,7 +305,7 @@ TEST(TemplateSet, ADirectoryOverridesOnlyTheTemplatesItHas) {
 
     SheetHeader header = sample_header();
     header.title = "Week 3 & 4";
-    const SheetVariant variant = make_variant(Difficulty::Easy, 3, 1, StudentInfo{"s", "Sam"}, {"norm", "dot"});
+    const SheetVariant variant = make_variant(Difficulty::Easy, 3, 1, Student{"s", "Sam"}, {"norm", "dot"});
     const std::string md = render_worksheet(header, variant, DocumentFormat::Markdown, custom);
     EXPECT_TRUE(md.starts_with("# Week 3 \\& 4 for Springfield High\n1. Calculate") ||
                 md.starts_with("# Week 3 \\& 4 for Springfield High\n1. Find") ||
@@ -403,7 +403,7 @@ TEST_P(LatexLayout, AllSectionsCompileWithoutOverfullLines) {
     const Difficulty difficulty = GetParam();
     const TemplateSet templates = TemplateSet::built_in();
     for (const std::uint64_t seed : {1U, 2U}) {
-        const SheetVariant variant = make_variant(difficulty, seed, 3, StudentInfo{"s-" + std::to_string(seed), "Ada"});
+        const SheetVariant variant = make_variant(difficulty, seed, 3, Student{"s-" + std::to_string(seed), "Ada"});
         ASSERT_EQ(variant.items.size(), 42U);
         const std::string stem = "layout-" + std::string(difficulty_name(difficulty)) + "-" + std::to_string(seed);
         for (const auto& [document, tex] : std::vector<std::pair<std::string, std::string>>{

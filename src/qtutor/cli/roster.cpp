@@ -10,8 +10,8 @@
 
 namespace qtutor::cli {
 
-std::vector<RosterEntry> read_roster(std::istream& in, const std::string& file_name) {
-    std::vector<RosterEntry> roster;
+std::vector<Student> read_roster(std::istream& in, const std::string& file_name) {
+    std::vector<Student> roster;
     std::map<std::string, unsigned> first_line_of;
     read_csv_rows<2>(in, file_name, {"id", "name"}, [&](unsigned line, CsvFields<2>& fields) {
         auto& [id, name] = fields;
@@ -27,7 +27,7 @@ std::vector<RosterEntry> read_roster(std::istream& in, const std::string& file_n
     return roster;
 }
 
-std::vector<RosterEntry> read_roster(const std::filesystem::path& path) {
+std::vector<Student> read_roster(const std::filesystem::path& path) {
     if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("{}: no such file", path.string()));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(fmt::format("{}: cannot be opened", path.string()));

@@ -5,20 +5,16 @@
 #include <string>
 #include <vector>
 
-namespace qtutor::cli {
+#include "qtutor/core/model/student.hpp"
 
-// One student of a class list.
-struct RosterEntry {
-    std::string id;
-    std::string name;
-};
+namespace qtutor::cli {
 
 // Reads a roster CSV with the columns id and name (others ignored), in file
 // order. Throws qtutor::Error naming the file and line for a missing column,
 // an empty id, a duplicate id or an empty roster.
-std::vector<RosterEntry> read_roster(const std::filesystem::path& path);
+std::vector<Student> read_roster(const std::filesystem::path& path);
 
 // As above, from a stream; `name` stands for the file in messages.
-std::vector<RosterEntry> read_roster(std::istream& in, const std::string& name);
+std::vector<Student> read_roster(std::istream& in, const std::string& name);
 
 } // namespace qtutor::cli

@@ -60,7 +60,7 @@ Formats parse_formats(const std::vector<std::string>& names) {
 
 // The variants to make: one per roster entry, or one anonymous sheet.
 struct VariantPlan {
-    std::optional<StudentInfo> student;
+    std::optional<Student> student;
     fs::path folder; // relative to the output folder; empty for the anonymous sheet
     std::uint64_t seed;
 };
@@ -83,7 +83,7 @@ std::vector<VariantPlan> plan_variants(const SheetOptions& options) {
                                     it->second, entry.id, folder));
         }
         const std::uint64_t seed = derive_seed(options.seed, entry.id);
-        plans.push_back({StudentInfo{std::move(entry.id), std::move(entry.name)}, folder, seed});
+        plans.push_back({Student{std::move(entry.id), std::move(entry.name)}, folder, seed});
     }
     return plans;
 }

@@ -549,7 +549,7 @@ private:
 
     void end_student(const std::string& where) {
         const ItemFields f(m_file, where, m_capture);
-        KeyStudent s;
+        Student s;
         s.id = f.string("id", max_id_length);
         const json& name = f.field("name");
         if (!name.is_string()) f.fail("name", fmt::format("expected a string, found {}", type_name(name)));

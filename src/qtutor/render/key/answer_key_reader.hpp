@@ -12,14 +12,9 @@
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/core/model/problem.hpp"
 #include "qtutor/core/model/solution.hpp"
+#include "qtutor/core/model/student.hpp"
 
 namespace qtutor {
-
-// The student a variant of the key was made for.
-struct KeyStudent {
-    std::string id;
-    std::string name;
-};
 
 // What the key keeps of one item: what is needed to solve it again and to
 // judge answers, not its JSON (a key of 10,000 students stays small in memory).
@@ -34,7 +29,7 @@ struct KeyItem {
 
 // One variant of the key: its student (none for a sheet made without a roster) and its items.
 struct KeyVariant {
-    std::optional<KeyStudent> student;
+    std::optional<Student> student;
     std::vector<KeyItem> items;
 
     // The item with this id, or nullptr.

@@ -12,8 +12,7 @@ GradeBook::GradeBook(const AnswerKey& key) : m_key(key) {
     if (!key.has_students()) return; // students come from the answers
     for (const auto& variant : key.variants()) {
         m_index_of_student.emplace(variant.student->id, m_students.size());
-        m_students.push_back({variant.student->id, variant.student->name, &variant,
-                              std::vector<GradeEntry>(variant.items.size())});
+        m_students.push_back({*variant.student, &variant, std::vector<GradeEntry>(variant.items.size())});
     }
 }
 
@@ -24,14 +23,14 @@ GradeBook::Found GradeBook::find(std::string_view student_id, std::string_view i
         // Without a roster every student has the one variant.
         const KeyVariant& only = m_key.variants().front();
         it = m_index_of_student.emplace(std::string(student_id), m_students.size()).first;
-        m_students.push_back({std::string(student_id), "", &only, std::vector<GradeEntry>(only.items.size())});
+        m_students.push_back({Student{std::string(student_id), ""}, &only, std::vector<GradeEntry>(only.items.size())});
     }
-    const GradeStudent& student = m_students[it->second];
-    const auto& items = student.variant->items;
+    const StudentGrades& grades = m_students[it->second];
+    const auto& items = grades.variant->items;
     for (std::size_t i = 0; i < items.size(); ++i) {
         if (items[i].id == item_id) return {Slot{it->second, i}, {}};
     }
-    return {std::nullopt, fmt::format("student {} has no item '{}'", student.id, item_id)};
+    return {std::nullopt, fmt::format("student {} has no item '{}'", grades.student.id, item_id)};
 }
 
 const std::string* GradeBook::intern(std::string text) {

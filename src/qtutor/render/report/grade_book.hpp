@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "qtutor/core/check/answer_checker.hpp"
+#include "qtutor/core/model/student.hpp"
 #include "qtutor/render/key/answer_key_reader.hpp"
 
 namespace qtutor {
@@ -23,11 +24,11 @@ struct GradeEntry {
     unsigned line = 0;                     // where the answer came from (its line in the answers file)
 };
 
-// One student of the class: from the key's roster, or, for a key made without a
-// roster (every student got the same sheet), first seen in the answers.
-struct GradeStudent {
-    std::string id;
-    std::string name;
+// One student's row of the grade book. The student comes from the key's roster,
+// or, for a key made without a roster (every student got the same sheet), is
+// first seen in the answers (and has no name).
+struct StudentGrades {
+    Student student;
     const KeyVariant* variant = nullptr;
     std::vector<GradeEntry> entries; // one per item of the variant, in its order
 };
@@ -63,14 +64,14 @@ public:
     void record(const Slot& slot, const CheckResult& result, unsigned line);
 
     // Every student so far, in the key's order (without a roster: as first seen), and the key.
-    const std::vector<GradeStudent>& students() const { return m_students; }
+    const std::vector<StudentGrades>& students() const { return m_students; }
     const AnswerKey& key() const { return m_key; }
 
 private:
     const std::string* intern(std::string text);
 
     const AnswerKey& m_key;
-    std::vector<GradeStudent> m_students;
+    std::vector<StudentGrades> m_students;
     std::map<std::string, std::size_t, std::less<>> m_index_of_student;
     std::set<std::string, std::less<>> m_texts;
 };

@@ -32,9 +32,9 @@ struct ItemStats {
 std::vector<ItemStats> item_stats(const GradeBook& book) {
     std::vector<ItemStats> stats;
     std::map<std::string, std::size_t, std::less<>> index;
-    for (const auto& student : book.students()) {
-        for (std::size_t i = 0; i < student.entries.size(); ++i) {
-            const KeyItem& item = student.variant->items[i];
+    for (const auto& grades : book.students()) {
+        for (std::size_t i = 0; i < grades.entries.size(); ++i) {
+            const KeyItem& item = grades.variant->items[i];
             auto it = index.find(item.id);
             if (it == index.end()) {
                 it = index.emplace(item.id, stats.size()).first;
@@ -43,7 +43,7 @@ std::vector<ItemStats> item_stats(const GradeBook& book) {
             ItemStats& s = stats[it->second];
             const std::string kind(kind_info(item.kind).name);
             if (std::find(s.kinds.begin(), s.kinds.end(), kind) == s.kinds.end()) s.kinds.push_back(kind);
-            const GradeEntry& e = student.entries[i];
+            const GradeEntry& e = grades.entries[i];
             ++s.students;
             if (e.answered) ++s.answered;
             if (e.answered && e.verdict == Verdict::Correct) ++s.correct;
@@ -81,12 +81,12 @@ struct Totals {
     int possible = 0;
 };
 
-Totals totals(const GradeStudent& student) {
+Totals totals(const StudentGrades& grades) {
     Totals t;
-    for (std::size_t i = 0; i < student.entries.size(); ++i) {
-        const int points = student.variant->items[i].points;
+    for (std::size_t i = 0; i < grades.entries.size(); ++i) {
+        const int points = grades.variant->items[i].points;
         t.possible += points;
-        if (student.entries[i].answered) t.earned += student.entries[i].score * points;
+        if (grades.entries[i].answered) t.earned += grades.entries[i].score * points;
     }
     return t;
 }
@@ -97,10 +97,11 @@ std::string points_text(double value) { return score_decimal(value); }
 
 void write_grades_csv(std::ostream& out, const GradeBook& book) {
     out << csv_record({"student_id", "name", "item", "kind", "verdict", "score", "points", "mistake", "feedback"});
-    for (const auto& student : book.students()) {
-        for (std::size_t i = 0; i < student.entries.size(); ++i) {
-            const KeyItem& item = student.variant->items[i];
-            const GradeEntry& e = student.entries[i];
+    for (const auto& grades : book.students()) {
+        const Student& student = grades.student;
+        for (std::size_t i = 0; i < grades.entries.size(); ++i) {
+            const KeyItem& item = grades.variant->items[i];
+            const GradeEntry& e = grades.entries[i];
             const std::string_view kind = kind_info(item.kind).name;
             if (!e.answered) {
                 out << csv_record({student.id, student.name, item.id, kind, "unanswered", "0", "0", "", "No answer."});
@@ -110,7 +111,7 @@ void write_grades_csv(std::ostream& out, const GradeBook& book) {
                                points_text(e.score * item.points), e.mistake ? std::string_view(*e.mistake) : "",
                                e.feedback ? std::string_view(*e.feedback) : ""});
         }
-        const Totals t = totals(student);
+        const Totals t = totals(grades);
         const double fraction = t.possible == 0 ? 0.0 : t.earned / t.possible;
         out << csv_record({student.id, student.name, "TOTAL", "", "", score_decimal(fraction), points_text(t.earned), "",
                            fmt::format("{} of {} points", points_text(t.earned), t.possible)});
@@ -134,13 +135,13 @@ std::string render_grade_report(const GradeBook& book, const GradeReportInfo& in
     out += "\n## Students\n\n";
     out += "| Student | Name | Points | Out of | Answered |\n";
     out += "|---|---|---:|---:|---:|\n";
-    for (const auto& student : students) {
-        const Totals t = totals(student);
-        const auto answered = std::count_if(student.entries.begin(), student.entries.end(),
+    for (const auto& grades : students) {
+        const Totals t = totals(grades);
+        const auto answered = std::count_if(grades.entries.begin(), grades.entries.end(),
                                             [](const GradeEntry& e) { return e.answered; });
-        out += fmt::format("| {} | {} | {} | {} | {} of {} |\n", markdown_inline_text(student.id),
-                           markdown_inline_text(student.name), points_text(t.earned), t.possible, answered,
-                           student.entries.size());
+        out += fmt::format("| {} | {} | {} | {} | {} of {} |\n", markdown_inline_text(grades.student.id),
+                           markdown_inline_text(grades.student.name), points_text(t.earned), t.possible, answered,
+                           grades.entries.size());
     }
     return out;
 }

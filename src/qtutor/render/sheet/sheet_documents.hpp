@@ -7,6 +7,7 @@
 
 #include "qtutor/core/model/exercise.hpp"
 #include "qtutor/core/model/solution.hpp"
+#include "qtutor/core/model/student.hpp"
 #include "qtutor/render/print/expr_printer.hpp"
 #include "qtutor/render/sheet/template_set.hpp"
 
@@ -23,12 +24,6 @@ struct SheetHeader {
     bool pictures = true; // answer keys draw the rotation exercises (sheet_pictures.hpp)
 };
 
-// One student of a roster.
-struct StudentInfo {
-    std::string id;
-    std::string name;
-};
-
 // An exercise of a sheet with its worked solution (solve(exercise.problem)).
 struct SolvedExercise {
     Exercise exercise;
@@ -37,7 +32,7 @@ struct SolvedExercise {
 
 // One student's version of the sheet (or the only one, without a roster).
 struct SheetVariant {
-    std::optional<StudentInfo> student;
+    std::optional<Student> student;
     std::uint64_t seed = 0;
     std::vector<SolvedExercise> items;
 };
