@@ -52,11 +52,7 @@ void check_reading(const ReadAnswer& read, std::string_view text) {
         return;
     }
     const auto& a = std::get<StudentAnswer>(read);
-    const std::size_t n = a.values.size();
-    if (n != answer_value_count(a.shape) || a.literal.size() != n || a.decimal.size() != n ||
-        a.significant_figures.size() != n || a.decimal_places.size() != n) {
-        __builtin_trap();
-    }
+    if (a.values.size() != answer_value_count(a.shape)) __builtin_trap();
 }
 
 } // namespace

@@ -361,11 +361,13 @@ TEST(AnswerCheckerRead, TheResultSaysHowTheAnswerWasRead) {
     const CheckResult c = check(p, "4 + 7i + 4j + 3k");
     ASSERT_TRUE(c.read.has_value());
     EXPECT_EQ(c.read->shape, AnswerShape::Quaternion);
-    EXPECT_EQ(c.read->values, (std::vector<Number>{4, 7, 4, 3}));
+    EXPECT_EQ(c.read->numbers(), (std::vector<Number>{4, 7, 4, 3}));
     const CheckResult d = check(p, "[0.50, 3, 4, 7]");
     ASSERT_TRUE(d.read.has_value());
-    EXPECT_TRUE(d.read->literal[0] && d.read->decimal[0]);
-    EXPECT_EQ(d.read->decimal_places[0], 2);
+    const auto& digits = d.read->values[0].digits;
+    ASSERT_TRUE(digits.has_value());
+    EXPECT_TRUE(digits->decimal);
+    EXPECT_EQ(digits->decimal_places, 2);
     // A quaternion written for a dot product is read as a quaternion, to name the mistake.
     const Item dot = item(Kind::Dot, {"[2,0,-3,1]", "[3,1,-2,1]"});
     const Quaternion prod = dot.problem.quaternions[0] * dot.problem.quaternions[1];

@@ -20,6 +20,29 @@ namespace {
 Number root(std::int64_t n, Rational c = 1) { return Number(Exact::sqrt_of(n, c)); }
 Number frac(std::int64_t a, std::int64_t b) { return Rational(a, b); }
 
+// Per value of an answer: written as a literal, with a decimal point, its
+// significant figures and its decimal places (0 for a value that is no literal).
+std::vector<bool> literals(const StudentAnswer& a) {
+    std::vector<bool> out;
+    for (const auto& v : a.values) out.push_back(v.digits.has_value());
+    return out;
+}
+std::vector<bool> decimals(const StudentAnswer& a) {
+    std::vector<bool> out;
+    for (const auto& v : a.values) out.push_back(v.digits && v.digits->decimal);
+    return out;
+}
+std::vector<int> figures(const StudentAnswer& a) {
+    std::vector<int> out;
+    for (const auto& v : a.values) out.push_back(v.digits ? v.digits->significant_figures : 0);
+    return out;
+}
+std::vector<int> places(const StudentAnswer& a) {
+    std::vector<int> out;
+    for (const auto& v : a.values) out.push_back(v.digits ? v.digits->decimal_places : 0);
+    return out;
+}
+
 // The answer read from text; a failure (with the reader's message) when it is invalid.
 StudentAnswer read(std::string_view text, AnswerShape shape) {
     const ReadAnswer r = read_answer(text, shape);
@@ -42,15 +65,12 @@ testing::AssertionResult reads(std::string_view text, AnswerShape shape, const s
         return testing::AssertionFailure() << "'" << text << "': " << a.values.size() << " values, expected " << values.size();
     }
     for (std::size_t i = 0; i < values.size(); ++i) {
-        if (!(a.values[i] == values[i]) || a.values[i].is_exact() != values[i].is_exact()) {
-            return testing::AssertionFailure() << "'" << text << "': value " << i << " is " << a.values[i].to_double()
-                                               << (a.values[i].is_exact() ? " (exact)" : " (approximate)")
+        const Number& value = a.values[i].value;
+        if (!(value == values[i]) || value.is_exact() != values[i].is_exact()) {
+            return testing::AssertionFailure() << "'" << text << "': value " << i << " is " << value.to_double()
+                                               << (value.is_exact() ? " (exact)" : " (approximate)")
                                                << ", expected " << values[i].to_double();
         }
-    }
-    if (a.literal.size() != values.size() || a.decimal.size() != values.size() ||
-        a.significant_figures.size() != values.size() || a.decimal_places.size() != values.size()) {
-        return testing::AssertionFailure() << "'" << text << "': per-value information of the wrong size";
     }
     return testing::AssertionSuccess();
 }
@@ -159,23 +179,23 @@ TEST(AnswerReaderNumber, LiteralsKeepTheirDigits) {
     for (const auto& c : cases) {
         const StudentAnswer a = read(c.text, AnswerShape::Scalar);
         ASSERT_EQ(a.values.size(), 1U) << c.text;
-        EXPECT_EQ(a.literal[0], c.literal) << c.text;
-        EXPECT_EQ(a.decimal[0], c.decimal) << c.text;
-        EXPECT_EQ(a.significant_figures[0], c.figures) << c.text;
-        EXPECT_EQ(a.decimal_places[0], c.places) << c.text;
+        EXPECT_EQ(literals(a)[0], c.literal) << c.text;
+        EXPECT_EQ(decimals(a)[0], c.decimal) << c.text;
+        EXPECT_EQ(figures(a)[0], c.figures) << c.text;
+        EXPECT_EQ(places(a)[0], c.places) << c.text;
     }
 }
 
 TEST(AnswerReaderNumber, EachComponentKeepsItsOwnDigits) {
     const StudentAnswer a = read("0.707 + 0.7071i - 0.50j + k", AnswerShape::Quaternion);
     ASSERT_EQ(a.values.size(), 4U);
-    EXPECT_EQ(a.values[2], frac(-1, 2));
-    EXPECT_EQ(a.significant_figures, (std::vector<int>{3, 4, 2, 0}));
-    EXPECT_EQ(a.literal, (std::vector<bool>{true, true, true, false}));
+    EXPECT_EQ(a.values[2].value, frac(-1, 2));
+    EXPECT_EQ(figures(a), (std::vector<int>{3, 4, 2, 0}));
+    EXPECT_EQ(literals(a), (std::vector<bool>{true, true, true, false}));
     const StudentAnswer b = read("[0.707, 1/2, 0, 12.50]", AnswerShape::Quaternion);
-    EXPECT_EQ(b.decimal, (std::vector<bool>{true, false, false, true}));
-    EXPECT_EQ(b.literal, (std::vector<bool>{true, false, true, true}));
-    EXPECT_EQ(b.decimal_places, (std::vector<int>{3, 0, 0, 2}));
+    EXPECT_EQ(decimals(b), (std::vector<bool>{true, false, false, true}));
+    EXPECT_EQ(literals(b), (std::vector<bool>{true, false, true, true}));
+    EXPECT_EQ(places(b), (std::vector<int>{3, 0, 0, 2}));
 }
 
 // ---- vectors and matrices ----
@@ -218,7 +238,7 @@ TEST(AnswerReaderAngle, DegreesWithOrWithoutTheirUnit) {
         EXPECT_FALSE(read(text, A).radians) << text;
     }
     EXPECT_TRUE(reads("65.90\u00B0", A, {deg}));
-    EXPECT_EQ(read("65.90\u00B0", A).significant_figures[0], 4);
+    EXPECT_EQ(figures(read("65.90\u00B0", A))[0], 4);
     EXPECT_TRUE(reads("135", A, {135}));
     EXPECT_TRUE(reads("-60\u00B0", A, {-60}));
     // The dot product written as an angle is kept exact, for the angle.no_acos mistake.
@@ -230,9 +250,9 @@ TEST(AnswerReaderAngle, RadiansAreConvertedToDegreesAndRemembered) {
     const StudentAnswer a = read("1.15 rad", A);
     ASSERT_EQ(a.values.size(), 1U);
     EXPECT_TRUE(a.radians);
-    EXPECT_NEAR(a.values[0].to_double(), 1.15 * 180 / std::numbers::pi, 1e-12);
-    EXPECT_EQ(a.significant_figures[0], 3);
-    EXPECT_EQ(a.decimal_places[0], 2);
+    EXPECT_NEAR(a.values[0].value.to_double(), 1.15 * 180 / std::numbers::pi, 1e-12);
+    EXPECT_EQ(figures(a)[0], 3);
+    EXPECT_EQ(places(a)[0], 2);
     EXPECT_TRUE(read("1.15 radians", A).radians);
     EXPECT_TRUE(reads("pi/2", A, {90}));
     EXPECT_TRUE(read("pi/2", A).radians);
@@ -265,7 +285,7 @@ TEST(AnswerReaderShapes, AnotherShapeIsReadOnlyWhenAskedFor) {
     ASSERT_TRUE(std::holds_alternative<StudentAnswer>(r));
     const auto& a = std::get<StudentAnswer>(r);
     EXPECT_EQ(a.shape, AnswerShape::Quaternion);
-    EXPECT_EQ(a.values, (std::vector<Number>{4, 3, 4, 7}));
+    EXPECT_EQ(a.numbers(), (std::vector<Number>{4, 3, 4, 7}));
     // The expected shape wins when the text reads as it.
     const ReadAnswer s = read_answer("6", AnswerShape::Scalar, also);
     ASSERT_TRUE(std::holds_alternative<StudentAnswer>(s));

@@ -118,12 +118,13 @@ Comparison compare(const StudentAnswer& s, std::size_t i, const Number& value, c
     if (policy.absolute_tolerance > 0 && close(value.to_double(), target.to_double(), policy.absolute_tolerance)) {
         return {true, false};
     }
-    if (!s.literal[i]) return {false, false};
-    if (s.significant_figures[i] >= policy.significant_figures) {
+    const std::optional<LiteralDigits>& digits = s.values[i].digits;
+    if (!digits) return {false, false};
+    if (digits->significant_figures >= policy.significant_figures) {
         return {rounds_to_target(value, target, policy.significant_figures, s.radians), false};
     }
     // Too few figures: worth a note when the literal is the target rounded at its own last digit.
-    return {false, within_half_unit(value, target, -s.decimal_places[i], s.radians)};
+    return {false, within_half_unit(value, target, -digits->decimal_places, s.radians)};
 }
 
 // Each value of the answer (negated first if asked) against the targets.
@@ -131,7 +132,7 @@ std::vector<Comparison> compare_all(const StudentAnswer& s, const std::vector<Nu
                                     bool negate) {
     std::vector<Comparison> result;
     for (std::size_t i = 0; i < s.values.size() && i < targets.size(); ++i) {
-        result.push_back(compare(s, i, negate ? -s.values[i] : s.values[i], targets[i], policy));
+        result.push_back(compare(s, i, negate ? -s.values[i].value : s.values[i].value, targets[i], policy));
     }
     result.resize(s.values.size());
     return result;

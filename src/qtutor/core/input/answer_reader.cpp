@@ -129,12 +129,6 @@ std::string plural(std::size_t n, const std::string& word) {
     return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
-// A value with the digits it was written with.
-struct ReadValue {
-    Number value;
-    std::optional<LiteralDigits> digits;
-};
-
 // A failure to fit the expected shape, or to read at all.
 struct Refusal {
     std::string message;
@@ -238,7 +232,7 @@ private:
             refuse(expected_text() + "; an angle unit does not belong here", p.offset + written.unit_position);
         }
         switch (m_expected) {
-        case AnswerShape::Scalar: push(answer, number_of(written.item, p.offset, false)); break;
+        case AnswerShape::Scalar: answer.values.push_back(number_of(written.item, p.offset, false)); break;
         case AnswerShape::Angle: angle(answer, written, p.offset); break;
         case AnswerShape::Quaternion: quaternion(answer, written.item, p.offset); break;
         case AnswerShape::Vector: vector(answer, written.item, p.offset); break;
@@ -248,16 +242,8 @@ private:
         return answer;
     }
 
-    static void push(StudentAnswer& answer, const ReadValue& v) {
-        answer.values.push_back(v.value);
-        answer.literal.push_back(v.digits.has_value());
-        answer.decimal.push_back(v.digits && v.digits->decimal);
-        answer.significant_figures.push_back(v.digits ? v.digits->significant_figures : 0);
-        answer.decimal_places.push_back(v.digits ? v.digits->decimal_places : 0);
-    }
-
     // Part `index` of a number or sum: exact, or approximate when π is in it.
-    static ReadValue part(const WrittenItem& item, std::size_t index) {
+    static AnswerValue part(const WrittenItem& item, std::size_t index) {
         const Exact& c = item.parts[index];
         if (item.pi_power == 0) return {Number(c), item.literals[index]};
         if (c.is_zero()) return {Number(0), std::nullopt};
@@ -265,7 +251,7 @@ private:
     }
 
     // A component inside brackets, or a whole scalar answer: a number without units.
-    ReadValue number_of(const WrittenItem& item, std::size_t offset, bool component) const {
+    AnswerValue number_of(const WrittenItem& item, std::size_t offset, bool component) const {
         if (item.is_list) {
             if (!component) wrong_shape(item, offset);
             refuse("expected a number, found a bracketed list", offset + item.begin);
@@ -279,7 +265,7 @@ private:
     }
 
     void components(StudentAnswer& answer, const std::vector<WrittenItem>& items, std::size_t offset) const {
-        for (const auto& item : items) push(answer, number_of(item, offset, true));
+        for (const auto& item : items) answer.values.push_back(number_of(item, offset, true));
     }
 
     void angle(StudentAnswer& answer, const WrittenAnswer& written, std::size_t offset) const {
@@ -289,10 +275,10 @@ private:
         if (item.pi_power == 0) {
             if (written.unit == WrittenAngleUnit::Radians) {
                 answer.radians = true;
-                push(answer, {Angle::from_radians(x.to_double()).degrees, item.literals[0]});
+                answer.values.push_back({Angle::from_radians(x.to_double()).degrees, item.literals[0]});
                 return;
             }
-            push(answer, {Number(x), item.literals[0]});
+            answer.values.push_back({Number(x), item.literals[0]});
             return;
         }
         if (item.pi_power != 1) {
@@ -303,11 +289,11 @@ private:
         }
         answer.radians = true;
         if (!x.is_rational()) {
-            push(answer, {Number::approximate(x.to_double() * 180.0), std::nullopt});
+            answer.values.push_back({Number::approximate(x.to_double() * 180.0), std::nullopt});
             return;
         }
         try {
-            push(answer, {Angle::from_pi_radians(x.rational()).degrees, std::nullopt});
+            answer.values.push_back({Angle::from_pi_radians(x.rational()).degrees, std::nullopt});
         } catch (const Error&) {
             refuse("number too large for exact arithmetic", offset + item.begin);
         }
@@ -323,13 +309,13 @@ private:
     void quaternion(StudentAnswer& answer, const WrittenItem& item, std::size_t offset) const {
         if (!item.is_list) {
             if (!item.has_unit) wrong_shape(item, offset);
-            for (std::size_t i = 0; i < 4; ++i) push(answer, part(item, i));
+            for (std::size_t i = 0; i < 4; ++i) answer.values.push_back(part(item, i));
             return;
         }
         const auto& items = item.items;
         if (items.size() == 2 && items[1].is_list) {
             // [a, (x, y, z)]
-            push(answer, number_of(items[0], offset, true));
+            answer.values.push_back(number_of(items[0], offset, true));
             if (items[1].items.size() != 3) count_error(items[1], offset, "a vector part", 3);
             components(answer, items[1].items, offset);
             return;
@@ -347,7 +333,7 @@ private:
         if (!item.is_list) {
             // x i + y j + z k: a vector only without a real part.
             if (!item.has_unit || !item.parts[0].is_zero()) wrong_shape(item, offset);
-            for (std::size_t i = 1; i < 4; ++i) push(answer, part(item, i));
+            for (std::size_t i = 1; i < 4; ++i) answer.values.push_back(part(item, i));
             return;
         }
         const Reading reading = reading_of(item);
@@ -408,7 +394,7 @@ private:
             if (reading_of(item) != Reading::RealAndVector || reading_of(item.items[1]) != Reading::Vector) {
                 wrong_shape(item, p.offset);
             }
-            push(answer, number_of(item.items[0], p.offset, true));
+            answer.values.push_back(number_of(item.items[0], p.offset, true));
             components(answer, item.items[1].items, p.offset);
             return answer;
         }
@@ -426,7 +412,7 @@ private:
             refuse("expected the real part, a number such as 5; this reads as " + reads_as(real_written.item),
                    real.offset + real_written.item.begin);
         }
-        push(answer, part(real_written.item, 0));
+        answer.values.push_back(part(real_written.item, 0));
 
         const WrittenAnswer vec_written = parse(vec);
         const WrittenItem& v = vec_written.item;
@@ -434,7 +420,7 @@ private:
             refuse("expected the vector part; an angle unit does not belong here", vec.offset + vec_written.unit_position);
         }
         if (!v.is_list && v.has_unit && v.parts[0].is_zero()) {
-            for (std::size_t i = 1; i < 4; ++i) push(answer, part(v, i));
+            for (std::size_t i = 1; i < 4; ++i) answer.values.push_back(part(v, i));
             return answer;
         }
         const Reading reading = reading_of(v);
@@ -454,6 +440,13 @@ private:
 };
 
 } // namespace
+
+std::vector<Number> StudentAnswer::numbers() const {
+    std::vector<Number> out;
+    out.reserve(values.size());
+    for (const AnswerValue& v : values) out.push_back(v.value);
+    return out;
+}
 
 std::string shape_description(AnswerShape shape) {
     switch (shape) {

@@ -1,31 +1,38 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
 
+#include "qtutor/core/input/input_parser.hpp"
 #include "qtutor/core/math/number.hpp"
 #include "qtutor/core/model/solution.hpp"
 
 namespace qtutor {
 
+// One value of an answer and how it was written.
+struct AnswerValue {
+    Number value;
+    // Its digits when it was written as one number literal, integer or decimal
+    // (12, -0.707, 65.90; not √2/2 or 1/3): the checker's tolerance comes from them.
+    std::optional<LiteralDigits> digits;
+};
+
 // An answer as a student wrote it, read into the layout AnswerShape documents
-// (angles in degrees). Per value: whether it was one number literal (12, -0.707,
-// 65.90; not √2/2 or 1/3), with a decimal point, its significant figures and
-// decimal places (the checker's tolerance comes from these).
+// (angles in degrees), one AnswerValue per number of the layout.
 struct StudentAnswer {
     AnswerShape shape = AnswerShape::Scalar;
-    std::vector<Number> values;
-    std::vector<bool> literal;             // written as a single number literal, integer or decimal
-    std::vector<bool> decimal;             // that literal has a decimal point
-    std::vector<int> significant_figures;  // of the literal (120 and 1.20 have 3; 0.00 has none); 0 otherwise
-    std::vector<int> decimal_places;       // of the literal: its last digit is 10^-decimal_places
+    std::vector<AnswerValue> values;
     // An angle written in radians (1.15 rad, π/2): values hold degrees, and a
     // literal's digits are digits of radians.
     bool radians = false;
+
+    // The values alone, in order.
+    std::vector<Number> numbers() const;
 };
 
 // What cannot be read as an answer: a message saying what was expected and the

@@ -21,10 +21,11 @@ constexpr std::size_t page_width = 80;
 
 // One value as the student wrote it: a decimal literal keeps its digits (0.50
 // stays 0.50, not 1/2); anything else is the number read.
-Expr leaf(const StudentAnswer& read, std::size_t i) {
-    const Number& value = read.values[i];
-    if (read.literal[i] && read.decimal[i] && !read.radians) {
-        const std::string digits = fmt::format("{:.{}f}", std::fabs(value.to_double()), std::max(read.decimal_places[i], 0));
+Expr leaf(const AnswerValue& written, bool radians) {
+    const Number& value = written.value;
+    if (written.digits && written.digits->decimal && !radians) {
+        const std::string digits =
+            fmt::format("{:.{}f}", std::fabs(value.to_double()), std::max(written.digits->decimal_places, 0));
         const Expr text = ex::text(digits);
         return value.sign() < 0 ? ex::neg(text) : text;
     }
@@ -33,7 +34,7 @@ Expr leaf(const StudentAnswer& read, std::size_t i) {
 
 Expr laid_out(const StudentAnswer& read) {
     std::vector<Expr> leaves;
-    for (std::size_t k = 0; k < read.values.size(); ++k) leaves.push_back(leaf(read, k));
+    for (const AnswerValue& written : read.values) leaves.push_back(leaf(written, read.radians));
     return shaped_literal(read.shape, std::move(leaves));
 }
 
@@ -48,7 +49,7 @@ Expr label_of(const Expr& display) {
 
 json value_json(const StudentAnswer& read) {
     std::vector<double> v;
-    for (const auto& n : read.values) v.push_back(n.to_double());
+    for (const Number& n : read.numbers()) v.push_back(n.to_double());
     switch (read.shape) {
     case AnswerShape::Scalar:
     case AnswerShape::Angle: return v.at(0);
