@@ -40,8 +40,11 @@ set(QTUTOR_RENDER_SHEET_SOURCES
 )
 
 set(QTUTOR_RENDER_KEY_SOURCES
+  key/answer_key.cpp
   key/answer_key_json.cpp
   key/answer_key_reader.cpp
+  key/key_fields.cpp
+  key/key_verification.cpp
 )
 
 set(QTUTOR_RENDER_REPORT_SOURCES

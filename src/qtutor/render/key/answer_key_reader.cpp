@@ -1,7 +1,5 @@
 #include "qtutor/render/key/answer_key_reader.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
@@ -11,285 +9,26 @@
 #include <nlohmann/json.hpp>
 
 #include "qtutor/core/base/errors.hpp"
-#include "qtutor/core/input/input_parser.hpp"
-#include "qtutor/core/input/problem_reader.hpp"
-#include "qtutor/core/solve/solve.hpp"
-#include "qtutor/render/print/answer_display.hpp"
 #include "qtutor/render/key/answer_key_json.hpp"
+#include "qtutor/render/key/key_fields.hpp"
+#include "qtutor/render/key/key_verification.hpp"
 
 namespace qtutor {
 
 namespace {
 
-using nlohmann::json;
+using namespace detail;
 
-// Sizes no key written by qtutor comes near; beyond them a file is refused
-// rather than read into memory or solved for minutes.
+// Sizes of the document no key written by qtutor comes near; beyond them a file
+// is refused rather than read into memory or solved for minutes.
 constexpr std::size_t max_depth = 64;
 constexpr std::size_t max_variants = 1'000'000;
 constexpr std::size_t max_items_per_variant = 10'000;
 constexpr std::size_t max_item_elements = 10'000; // JSON values kept of one item (its steps are skipped)
-constexpr std::size_t max_id_length = 200;
-constexpr std::size_t max_name_length = 1000;
-constexpr std::size_t max_operand_length = 500;
-constexpr std::int64_t max_points = 1000;
-constexpr std::int64_t max_number = 1'000'000;
-constexpr double max_absolute_tolerance = 1.0;
 
 // The parts of an item that only documents show: not kept while reading.
 bool skipped_item_field(std::string_view key) {
     return key == "steps" || key == "notes" || key == "prompt" || key == "given" || key == "title";
-}
-
-std::string shape_list() { return "scalar, angle, quaternion, vector, matrix, parts"; }
-
-std::optional<AnswerShape> shape_from_name(std::string_view name) {
-    for (const AnswerShape shape : {AnswerShape::Scalar, AnswerShape::Angle, AnswerShape::Quaternion,
-                                    AnswerShape::Vector, AnswerShape::Matrix, AnswerShape::Parts}) {
-        if (name == answer_shape_name(shape)) return shape;
-    }
-    return std::nullopt;
-}
-
-const char* type_name(const json& v) {
-    if (v.is_null()) return "null";
-    if (v.is_boolean()) return "a boolean";
-    if (v.is_number()) return "a number";
-    if (v.is_string()) return "a string";
-    if (v.is_array()) return "an array";
-    return "an object";
-}
-
-// The leaves of an answer's "value" or "exact" laid out by shape, each with its path.
-using Leaves = std::vector<std::pair<std::string, const json*>>;
-
-// The item's fields are checked relative to its path: "variants[0].items[3]".
-class ItemFields {
-public:
-    ItemFields(const std::string& file, std::string path, const json& item)
-        : m_file(file), m_path(std::move(path)), m_item(item) {}
-
-    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-        throw Error(fmt::format("{}: {}{}: {}", m_file, m_path, where.empty() ? "" : "." + where, what));
-    }
-
-    const json& member(const json& object, const std::string& where, const std::string& key) const {
-        const auto it = object.find(key);
-        if (it == object.end()) fail(where, fmt::format("no \"{}\"", key));
-        return *it;
-    }
-
-    // The value at a dotted path ("check.tolerance.significant_figures", "parameters.operands.1"):
-    // each step must be an object with the key, or an array long enough for the index.
-    const json& field(const std::string& path) const {
-        const json* at = &m_item;
-        std::string where;
-        std::size_t start = 0;
-        while (start <= path.size()) {
-            const std::size_t dot = std::min(path.find('.', start), path.size());
-            const std::string key = path.substr(start, dot - start);
-            if (at->is_array() && !key.empty() && key.find_first_not_of("0123456789") == std::string::npos) {
-                const std::size_t index = std::stoul(key);
-                if (index >= at->size()) fail(where, fmt::format("has no element {}", index));
-                at = &(*at)[index];
-                where += "[" + key + "]";
-            } else {
-                if (!at->is_object()) fail(where, fmt::format("expected an object, found {}", type_name(*at)));
-                at = &member(*at, where, key);
-                where += (where.empty() ? "" : ".") + key;
-            }
-            start = dot + 1;
-        }
-        return *at;
-    }
-
-    // "parameters.operands.1" as the path is written in messages: "parameters.operands[1]".
-    static std::string display(const std::string& path) {
-        std::string out;
-        std::size_t start = 0;
-        while (start <= path.size()) {
-            const std::size_t dot = std::min(path.find('.', start), path.size());
-            const std::string key = path.substr(start, dot - start);
-            const bool index = !key.empty() && key.find_first_not_of("0123456789") == std::string::npos;
-            out += index ? "[" + key + "]" : (out.empty() ? "" : ".") + key;
-            start = dot + 1;
-        }
-        return out;
-    }
-
-    std::string string(const std::string& path, std::size_t max_length) const {
-        const json& v = field(path);
-        if (!v.is_string()) fail(display(path), fmt::format("expected a string, found {}", type_name(v)));
-        const auto& s = v.get_ref<const std::string&>();
-        if (s.empty()) fail(display(path), "is empty");
-        if (s.size() > max_length) fail(display(path), fmt::format("longer than {} bytes", max_length));
-        return s;
-    }
-
-    std::int64_t integer(const std::string& path, std::int64_t low, std::int64_t high) const {
-        const json& v = field(path);
-        if (!v.is_number_integer()) fail(display(path), fmt::format("expected an integer, found {}", type_name(v)));
-        if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(high)) {
-            fail(display(path), fmt::format("{} is out of range ({} to {})", v.dump(), low, high));
-        }
-        const auto n = v.get<std::int64_t>();
-        if (n < low || n > high) fail(display(path), fmt::format("{} is out of range ({} to {})", n, low, high));
-        return n;
-    }
-
-    bool boolean(const std::string& path) const {
-        const json& v = field(path);
-        if (!v.is_boolean()) fail(display(path), fmt::format("expected true or false, found {}", type_name(v)));
-        return v.get<bool>();
-    }
-
-    AnswerShape shape(const std::string& path) const {
-        const std::string name = string(path, 32);
-        const auto s = shape_from_name(name);
-        if (!s) fail(display(path), fmt::format("unknown shape '{}' (one of {})", name, shape_list()));
-        return *s;
-    }
-
-    // The leaves of `path` ("answer.value") laid out as the shape documents them.
-    Leaves leaves(const std::string& path, AnswerShape shape) const {
-        const json& v = field(path);
-        Leaves out;
-        auto tuple = [&](const json& t, const std::string& where, std::size_t n) {
-            if (!t.is_array() || t.size() != n) fail(where, fmt::format("expected an array of {}", n));
-            for (std::size_t i = 0; i < n; ++i) out.emplace_back(fmt::format("{}[{}]", where, i), &t[i]);
-        };
-        switch (shape) {
-        case AnswerShape::Scalar:
-        case AnswerShape::Angle: out.emplace_back(path, &v); break;
-        case AnswerShape::Quaternion: tuple(v, path, 4); break;
-        case AnswerShape::Vector: tuple(v, path, 3); break;
-        case AnswerShape::Matrix:
-            if (!v.is_array() || v.size() != 3) fail(path, "expected 3 rows");
-            for (std::size_t r = 0; r < 3; ++r) tuple(v[r], fmt::format("{}[{}]", path, r), 3);
-            break;
-        case AnswerShape::Parts:
-            if (!v.is_object()) fail(path, "expected an object with real and vector");
-            out.emplace_back(path + ".real", &member(v, path, "real"));
-            tuple(member(v, path, "vector"), path + ".vector", 3);
-            break;
-        }
-        return out;
-    }
-
-    const std::string& path() const { return m_path; }
-
-private:
-    const std::string& m_file;
-    std::string m_path;
-    const json& m_item;
-};
-
-// What an item keeps until its variant ends: the stored answer, to compare with a fresh solve.
-struct PendingItem {
-    KeyItem item;
-    std::string path;
-    json answer; // "shape", "value", "exact"
-};
-
-KeyItem read_item_fields(const ItemFields& f, json& item, json& stored_answer) {
-    KeyItem k;
-    k.id = f.string("id", max_id_length);
-    k.number = static_cast<int>(f.integer("number", 1, max_number));
-    const std::string kind_name = f.string("kind", 32);
-    const auto kind = kind_from_name(kind_name);
-    if (!kind) f.fail("kind", fmt::format("unknown kind '{}'", kind_name));
-    k.kind = *kind;
-    k.points = static_cast<int>(f.integer("points", 0, max_points));
-    const json& operands = f.field("parameters.operands");
-    if (!operands.is_array() || operands.empty() || operands.size() > 4) {
-        f.fail("parameters.operands", "expected an array of 1 to 4 operands");
-    }
-    for (std::size_t i = 0; i < operands.size(); ++i) {
-        k.operands.push_back(f.string(fmt::format("parameters.operands.{}", i), max_operand_length));
-    }
-
-    const AnswerShape shape = f.shape("check.shape");
-    if (f.shape("answer.shape") != shape) f.fail("check.shape", "differs from answer.shape");
-    const auto components = f.integer("check.components", 1, 9);
-    if (static_cast<std::size_t>(components) != answer_value_count(shape)) {
-        f.fail("check.components", fmt::format("{} does not fit the shape {} ({})", components, answer_shape_name(shape),
-                                               answer_value_count(shape)));
-    }
-    k.policy.significant_figures = static_cast<int>(f.integer("check.tolerance.significant_figures", 1, 17));
-    const json& tolerance = f.field("check.tolerance");
-    if (const auto it = tolerance.find("absolute"); it != tolerance.end()) {
-        if (!it->is_number()) f.fail("check.tolerance.absolute", fmt::format("expected a number, found {}", type_name(*it)));
-        const double a = it->get<double>();
-        if (!(a > 0 && a <= max_absolute_tolerance)) {
-            f.fail("check.tolerance.absolute", fmt::format("{} is out of range (above 0, at most {})", it->dump(),
-                                                           max_absolute_tolerance));
-        }
-        k.policy.absolute_tolerance = a;
-    }
-    k.policy.accept_negated = f.boolean("check.accept_negated");
-
-    // Checked now for form; compared with a fresh solve when the variant is in scope.
-    for (const auto& [path, leaf] : f.leaves("answer.value", shape)) {
-        if (!leaf->is_number()) f.fail(path, fmt::format("expected a number, found {}", type_name(*leaf)));
-    }
-    for (const auto& [path, leaf] : f.leaves("answer.exact", shape)) {
-        if (!leaf->is_string() || leaf->get_ref<const std::string&>().size() > max_operand_length) {
-            f.fail(path, "expected a string of at most " + std::to_string(max_operand_length) + " bytes");
-        }
-    }
-    json& answer = item["answer"];
-    stored_answer = json::object({{"shape", std::move(answer["shape"])},
-                                  {"value", std::move(answer["value"])},
-                                  {"exact", std::move(answer["exact"])}});
-    return k;
-}
-
-std::string number_text(double x) { return fmt::format("{:.10g}", x); }
-
-// The answer of the item's operands read back (no steps: only the answer is compared);
-// Error with the item's path when they cannot be read or solved.
-Answer solve_item(const std::string& file, const std::string& path, const KeyItem& item) {
-    try {
-        return solve_answer(read_problem(item.kind, item.operands));
-    } catch (const InputError& e) {
-        throw Error(fmt::format("{}: {}.parameters.operands: cannot be read back: {}", file, path, e.what()));
-    } catch (const Error& e) {
-        throw Error(fmt::format("{}: {}.parameters.operands: cannot be solved: {}", file, path, e.what()));
-    }
-}
-
-// The stored answer against a fresh solve: the same shape, numbers and exact values.
-void compare_stored_answer(const std::string& file, const PendingItem& pending, const Answer& fresh) {
-    const ItemFields f(file, pending.path + ".answer", pending.answer);
-    auto edited = [&](const std::string& where, const std::string& stored, const std::string& solved) {
-        f.fail(where,
-               fmt::format("the stored answer {} differs from a fresh solve of the operands ({}): the key was edited "
-                           "or comes from another version of qtutor",
-                           stored, solved));
-    };
-    const AnswerShape stored_shape = f.shape("shape");
-    if (stored_shape != fresh.shape) edited("shape", answer_shape_name(stored_shape), answer_shape_name(fresh.shape));
-    const Leaves values = f.leaves("value", fresh.shape);
-    const Leaves exacts = f.leaves("exact", fresh.shape);
-    for (std::size_t i = 0; i < fresh.values.size(); ++i) {
-        const Number& solved = fresh.values[i];
-        const double x = solved.to_double();
-        const double stored = values[i].second->get<double>();
-        if (!(std::fabs(stored - x) <= 1e-9 * std::max(1.0, std::fabs(x)))) {
-            edited(values[i].first, number_text(stored), number_text(x));
-        }
-        const std::string& text = exacts[i].second->get_ref<const std::string&>();
-        Number read;
-        try {
-            read = parse_number(text);
-        } catch (const Error& e) {
-            f.fail(exacts[i].first, fmt::format("cannot be read: {}", e.what()));
-        }
-        // Approximate values are stored with a few decimals; exact ones must be equal.
-        const bool same = solved.is_exact() ? read.is_exact() && read == solved
-                                            : std::fabs(read.to_double() - x) <= 0.01 * std::max(1.0, std::fabs(x));
-        if (!same) edited(exacts[i].first, "'" + text + "'", number_text(x));
-    }
 }
 
 // Receives the parser's events and keeps only what the key needs: the root's
@@ -622,62 +361,7 @@ private:
     bool m_capturing_item = false;
 };
 
-std::string id_list(const std::vector<KeyVariant>& variants) {
-    std::string out;
-    std::size_t shown = 0;
-    for (const auto& v : variants) {
-        if (!v.student) continue;
-        if (shown == 8) return out + ", …";
-        out += (shown++ == 0 ? "" : ", ") + v.student->id;
-    }
-    return out;
-}
-
 } // namespace
-
-const KeyItem* KeyVariant::find_item(std::string_view item_id) const {
-    for (const auto& item : items) {
-        if (item.id == item_id) return &item;
-    }
-    return nullptr;
-}
-
-AnswerKey::AnswerKey(std::string file_name, std::string title, std::vector<KeyVariant> variants)
-    : m_file_name(std::move(file_name)), m_title(std::move(title)), m_variants(std::move(variants)) {}
-
-bool AnswerKey::has_students() const { return !m_variants.empty() && m_variants.front().student.has_value(); }
-
-const KeyVariant* AnswerKey::find_variant(std::string_view student_id) const {
-    for (const auto& v : m_variants) {
-        if (v.student && v.student->id == student_id) return &v;
-    }
-    return nullptr;
-}
-
-const KeyVariant& AnswerKey::variant(const std::optional<std::string>& student_id) const {
-    if (!student_id) {
-        if (m_variants.size() == 1) return m_variants.front();
-        throw Error(fmt::format("{} has {} students: name one with --student ({})", m_file_name, m_variants.size(),
-                                id_list(m_variants)));
-    }
-    if (!has_students()) {
-        throw Error(fmt::format("{} has no students (its sheet was made without a roster): leave out --student",
-                                m_file_name));
-    }
-    if (const KeyVariant* v = find_variant(*student_id)) return *v;
-    throw Error(fmt::format("{} has no student '{}' (students: {})", m_file_name, *student_id, id_list(m_variants)));
-}
-
-CheckableItem AnswerKey::checkable(const KeyItem& item, WorkedSteps steps) const {
-    try {
-        Problem problem = read_problem(item.kind, item.operands);
-        if (steps == WorkedSteps::Recorded) return CheckableItem{&item, solve(problem)};
-        Answer answer = solve_answer(problem);
-        return CheckableItem{&item, Solution{std::move(problem), {}, {}, std::move(answer), {}}};
-    } catch (const Error& e) {
-        throw Error(fmt::format("{}: item {}: {}", m_file_name, item.id, e.what()));
-    }
-}
 
 AnswerKey read_answer_key(std::istream& in, const std::string& file_name, const AnswerKeyScope& scope) {
     KeySax sax(file_name, scope);

@@ -10,7 +10,7 @@
 
 #include "qtutor/core/check/answer_checker.hpp"
 #include "qtutor/core/model/student.hpp"
-#include "qtutor/render/key/answer_key_reader.hpp"
+#include "qtutor/render/key/answer_key.hpp"
 
 namespace qtutor {
 
