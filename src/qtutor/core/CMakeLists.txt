@@ -42,9 +42,11 @@ set(QTUTOR_CORE_SOLVE_SOURCES
 
 set(QTUTOR_CORE_INPUT_SOURCES
   input/answer_reader.cpp
+  input/expression_parser.cpp
   input/input_lexer.cpp
   input/input_parser.cpp
   input/problem_reader.cpp
+  input/written_answer.cpp
 )
 
 set(QTUTOR_CORE_GENERATE_SOURCES
