@@ -11,7 +11,9 @@ set(QTUTOR_TEST_CORE_SOURCES
   core/test_utf8.cpp
 )
 set(QTUTOR_TEST_CORE_SOLVER_SOURCES
-  core/test_chapter_examples.cpp
+  core/test_chapter_algebra.cpp
+  core/test_chapter_errors.cpp
+  core/test_chapter_rotations.cpp
   core/test_solve_answer.cpp
 )
 set(QTUTOR_TEST_CORE_INPUT_SOURCES
