@@ -14,26 +14,35 @@ set(QTUTOR_TEST_CORE_SOLVER_SOURCES
   core/test_chapter_algebra.cpp
   core/test_chapter_errors.cpp
   core/test_chapter_rotations.cpp
-  core/test_solve_answer.cpp
 )
 set(QTUTOR_TEST_CORE_INPUT_SOURCES
   core/test_input_parser.cpp
   core/test_problem_reader.cpp
 )
 set(QTUTOR_TEST_CORE_GENERATOR_SOURCES
-  core/test_generators.cpp
   core/test_random.cpp
 )
 set(QTUTOR_TEST_CORE_CHECKING_SOURCES
   core/test_answer_checker.cpp
   core/test_answer_reader.cpp
-  core/test_mistakes.cpp
-  core/test_practice_session.cpp
 )
 add_executable(test_core ${QTUTOR_TEST_CORE_SOURCES} ${QTUTOR_TEST_CORE_SOLVER_SOURCES} ${QTUTOR_TEST_CORE_INPUT_SOURCES} ${QTUTOR_TEST_CORE_GENERATOR_SOURCES} ${QTUTOR_TEST_CORE_CHECKING_SOURCES})
 target_include_directories(test_core PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_core PRIVATE qtutor_core Eigen3::Eigen GTest::gtest_main qtutor_warnings)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
+
+# The core tests that draw exercises, from the real content/sections.json as the
+# program reads it (the catalog library), not from a copy kept by hand.
+set(QTUTOR_TEST_CORE_CONTENT_SOURCES
+  core/test_generators.cpp
+  core/test_mistakes.cpp
+  core/test_practice_session.cpp
+  core/test_solve_answer.cpp
+)
+add_executable(test_core_content ${QTUTOR_TEST_CORE_CONTENT_SOURCES})
+target_include_directories(test_core_content PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(test_core_content PRIVATE qtutor_core qtutor_catalog GTest::gtest_main qtutor_warnings)
+gtest_discover_tests(test_core_content DISCOVERY_TIMEOUT 60)
 
 set(QTUTOR_TEST_RENDER_SOURCES
   render/test_practice_text.cpp
@@ -46,7 +55,7 @@ target_include_directories(test_render PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_render PRIVATE qtutor_render GTest::gtest_main qtutor_warnings)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 
-# The real content/sections.json: parsed, validated, and in step with the core tests' mirror.
+# The real content/sections.json: parsed and validated.
 add_executable(test_content catalog/test_content_catalog.cpp catalog/test_mistake_catalog.cpp)
 target_include_directories(test_content PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_content PRIVATE qtutor_render qtutor_content GTest::gtest_main qtutor_warnings)

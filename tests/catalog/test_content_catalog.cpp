@@ -1,6 +1,5 @@
 // The real content/sections.json: it parses, covers the chapter, its prompts
-// name the right operands, it agrees with the core tests' mirror, and bad
-// content is rejected with a precise message.
+// name the right operands, and bad content is rejected with a precise message.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,7 +15,6 @@
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/catalog/content_catalog.hpp"
-#include "support/generator_spec_fixture.hpp"
 
 namespace qtutor {
 namespace {
@@ -108,20 +106,6 @@ TEST(ContentCatalog, RulesCarryTheChaptersSlipsCorrected) {
     EXPECT_NE(section("rotate").rule.latex.find("\\tilde{q}"), std::string::npos);
     EXPECT_EQ(section("product").chapter, "5.c");
     EXPECT_THROW(section("quaternions"), Error);
-}
-
-TEST(ContentCatalog, AgreesWithTheMirrorTheCoreTestsUse) {
-    const GeneratorSpec& real = generator_spec();
-    const GeneratorSpec mirror = testing::sections_json_spec();
-    for (const Difficulty d : all_difficulties) {
-        EXPECT_EQ(real.range(d), mirror.range(d)) << difficulty_name(d);
-    }
-    ASSERT_EQ(real.sections.size(), mirror.sections.size());
-    for (std::size_t i = 0; i < real.sections.size(); ++i) {
-        EXPECT_EQ(real.sections[i].slug, mirror.sections[i].slug);
-        EXPECT_EQ(real.sections[i].chapter, mirror.sections[i].chapter);
-        EXPECT_EQ(real.sections[i].kinds, mirror.sections[i].kinds) << real.sections[i].slug;
-    }
 }
 
 TEST(ContentCatalog, GeneratesFromTheRealSpec) {

@@ -7,25 +7,20 @@
 #include <string>
 #include <vector>
 
+#include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/math/quaternion.hpp"
 #include "qtutor/core/math/rotation.hpp"
 #include "qtutor/core/solve/solve.hpp"
 #include "qtutor/core/math/trig.hpp"
-#include "support/generator_spec_fixture.hpp"
 
 namespace qtutor {
 namespace {
 
-const GeneratorSpec& spec() {
-    static const GeneratorSpec s = testing::sections_json_spec();
-    return s;
-}
-
 std::vector<std::string> all_slugs() {
     std::vector<std::string> slugs;
-    for (const auto& section : spec().sections) slugs.push_back(section.slug);
+    for (const auto& section : generator_spec().sections) slugs.push_back(section.slug);
     return slugs;
 }
 
@@ -128,8 +123,8 @@ std::string degeneracy(const Problem& p) {
 
 TEST(Generators, SameSeedGivesIdenticalExercises) {
     for (const Difficulty d : all_difficulties) {
-        const auto a = generate_exercises(all_slugs(), 4, d, spec(), 2026);
-        const auto b = generate_exercises(all_slugs(), 4, d, spec(), 2026);
+        const auto a = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
+        const auto b = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
         ASSERT_EQ(a.size(), 14u * 4u);
         EXPECT_EQ(keys_of(a), keys_of(b)) << difficulty_name(d);
     }
@@ -139,7 +134,7 @@ TEST(Generators, EveryGeneratedProblemIsSolved) {
     // What a sheet's answer key will do: solve each exercise with the solver of `qtutor solve`.
     for (const Difficulty d : all_difficulties) {
         for (std::uint64_t seed = 0; seed < 5; ++seed) {
-            for (const auto& e : generate_exercises(all_slugs(), 6, d, spec(), seed)) {
+            for (const auto& e : generate_exercises(all_slugs(), 6, d, generator_spec(), seed)) {
                 EXPECT_NO_THROW((void)solve(e.problem)) << difficulty_name(d) << " " << canonical_key(e.problem);
             }
         }
@@ -152,7 +147,7 @@ TEST(Generators, KnownAnswerSheet) {
     // draw sequence (SplitMix64(derive_seed(1, slug)); prompt, then components
     // uniform in [−3, 3] with two nonzero; N a perfect square for length; a, b
     // from [1, 6] mapped to ±1..±3).
-    const auto exercises = generate_exercises({"norm", "sums"}, 2, Difficulty::Easy, spec(), 1);
+    const auto exercises = generate_exercises({"norm", "sums"}, 2, Difficulty::Easy, generator_spec(), 1);
     ASSERT_EQ(exercises.size(), 4u);
     EXPECT_EQ(keys_of(exercises), (std::vector<std::string>{
                                       "norm-1|0|norm q[2,-1,2,1,] s",
@@ -163,15 +158,15 @@ TEST(Generators, KnownAnswerSheet) {
 }
 
 TEST(Generators, DifferentSeedsOrStudentsGiveDifferentExercises) {
-    const auto base = keys_of(generate_exercises(all_slugs(), 3, Difficulty::Medium, spec(), 7));
-    EXPECT_NE(base, keys_of(generate_exercises(all_slugs(), 3, Difficulty::Medium, spec(), 8)));
-    const auto alice = keys_of(generate_exercises(all_slugs(), 3, Difficulty::Medium, spec(), derive_seed(7, "alice")));
-    const auto bob = keys_of(generate_exercises(all_slugs(), 3, Difficulty::Medium, spec(), derive_seed(7, "bob")));
+    const auto base = keys_of(generate_exercises(all_slugs(), 3, Difficulty::Medium, generator_spec(), 7));
+    EXPECT_NE(base, keys_of(generate_exercises(all_slugs(), 3, Difficulty::Medium, generator_spec(), 8)));
+    const auto alice = keys_of(generate_exercises(all_slugs(), 3, Difficulty::Medium, generator_spec(), derive_seed(7, "alice")));
+    const auto bob = keys_of(generate_exercises(all_slugs(), 3, Difficulty::Medium, generator_spec(), derive_seed(7, "bob")));
     EXPECT_NE(alice, bob);
     EXPECT_NE(alice, base);
     // Ids stay the same across students: only the problems change.
-    const auto a = generate_exercises(all_slugs(), 3, Difficulty::Medium, spec(), derive_seed(7, "alice"));
-    const auto b = generate_exercises(all_slugs(), 3, Difficulty::Medium, spec(), derive_seed(7, "bob"));
+    const auto a = generate_exercises(all_slugs(), 3, Difficulty::Medium, generator_spec(), derive_seed(7, "alice"));
+    const auto b = generate_exercises(all_slugs(), 3, Difficulty::Medium, generator_spec(), derive_seed(7, "bob"));
     for (std::size_t i = 0; i < a.size(); ++i) {
         EXPECT_EQ(a[i].id, b[i].id);
         EXPECT_EQ(a[i].problem.kind, b[i].problem.kind);
@@ -179,14 +174,14 @@ TEST(Generators, DifferentSeedsOrStudentsGiveDifferentExercises) {
 }
 
 TEST(Generators, EveryKindAppearsAndSectionsCycleThroughTheirKinds) {
-    const auto exercises = generate_exercises(all_slugs(), 4, Difficulty::Easy, spec(), 11);
+    const auto exercises = generate_exercises(all_slugs(), 4, Difficulty::Easy, generator_spec(), 11);
     std::set<Kind> kinds;
     std::set<int> prompts;
     for (const auto& e : exercises) kinds.insert(e.problem.kind);
     EXPECT_EQ(kinds.size(), all_kinds().size());
 
     std::size_t i = 0;
-    for (const auto& section : spec().sections) {
+    for (const auto& section : generator_spec().sections) {
         for (int n = 0; n < 4; ++n, ++i) {
             const Exercise& e = exercises[i];
             EXPECT_EQ(e.section, section.slug);
@@ -204,11 +199,11 @@ TEST(Generators, EveryKindAppearsAndSectionsCycleThroughTheirKinds) {
 }
 
 TEST(Generators, RotateFollowsTheFormOfItsPrompt) {
-    const auto exercises = generate_exercises({"rotate"}, 40, Difficulty::Medium, spec(), 3);
+    const auto exercises = generate_exercises({"rotate"}, 40, Difficulty::Medium, generator_spec(), 3);
     int by_quaternion = 0;
     int by_axis = 0;
     for (const auto& e : exercises) {
-        const OperandForm form = spec().find_section("rotate")->kinds[0].prompt_forms[static_cast<std::size_t>(e.prompt)];
+        const OperandForm form = generator_spec().find_section("rotate")->kinds[0].prompt_forms[static_cast<std::size_t>(e.prompt)];
         if (form == OperandForm::AxisAngle) {
             EXPECT_TRUE(e.problem.axis && e.problem.angle && e.problem.quaternions.empty()) << e.id;
             ++by_axis;
@@ -227,7 +222,7 @@ TEST(Generators, TwoThousandDrawsPerKindAndDifficultyAreNeverDegenerate) {
             for (const OperandForm form : forms_of(info.kind)) {
                 SplitMix64 rng(derive_seed(1000 + static_cast<int>(d), info.name));
                 for (int n = 0; n < 2000; ++n) {
-                    const Problem p = draw_problem(info.kind, d, spec(), rng, form);
+                    const Problem p = draw_problem(info.kind, d, generator_spec(), rng, form);
                     ASSERT_EQ(p.kind, info.kind);
                     const std::string problem = degeneracy(p);
                     ASSERT_EQ(problem, "") << info.name << " " << difficulty_name(d) << ": " << canonical_key(p);
@@ -250,7 +245,7 @@ TEST(Generators, EasyDrawsAreExactAndNice) {
         for (const OperandForm form : forms_of(info.kind)) {
             SplitMix64 rng(derive_seed(77, info.name));
             for (int n = 0; n < 300; ++n) {
-                const Problem p = draw_problem(info.kind, Difficulty::Easy, spec(), rng, form);
+                const Problem p = draw_problem(info.kind, Difficulty::Easy, generator_spec(), rng, form);
                 const bool unit_input = info.kind == Kind::Angle || info.kind == Kind::Matrix || info.kind == Kind::Rotate;
                 if (!unit_input) {
                     for (const auto& q : p.quaternions) {
@@ -288,8 +283,8 @@ TEST(Generators, MediumRotationsAreExactAndHardOnesGeneral) {
         SplitMix64 medium(derive_seed(5, kind_info(kind).name));
         SplitMix64 hard(derive_seed(6, kind_info(kind).name));
         for (int n = 0; n < 300; ++n) {
-            const Problem m = draw_problem(kind, Difficulty::Medium, spec(), medium);
-            const Problem h = draw_problem(kind, Difficulty::Hard, spec(), hard);
+            const Problem m = draw_problem(kind, Difficulty::Medium, generator_spec(), medium);
+            const Problem h = draw_problem(kind, Difficulty::Hard, generator_spec(), hard);
             if (kind == Kind::Matrix) {
                 for (const auto& row : rotation_matrix(m.quaternions[0]).rows) {
                     for (const auto& entry : row) ASSERT_TRUE(entry.is_exact()) << canonical_key(m);
@@ -311,14 +306,14 @@ TEST(Generators, HardDrawsUseFractionsRootsAndNonUnitAngleInputs) {
     bool root = false;
     bool non_unit = false;
     for (int n = 0; n < 500; ++n) {
-        const Problem p = draw_problem(Kind::Product, Difficulty::Hard, spec(), rng);
+        const Problem p = draw_problem(Kind::Product, Difficulty::Hard, generator_spec(), rng);
         for (const auto& q : p.quaternions) {
             for (const auto& c : q.components()) {
                 fraction = fraction || (is_rational(c) && !c.exact().rational().is_integer());
                 root = root || !is_rational(c);
             }
         }
-        const Problem a = draw_problem(Kind::Angle, Difficulty::Hard, spec(), rng);
+        const Problem a = draw_problem(Kind::Angle, Difficulty::Hard, generator_spec(), rng);
         non_unit = non_unit || norm_squared(a.quaternions[0]) != Number(1);
     }
     EXPECT_TRUE(fraction);
@@ -328,13 +323,13 @@ TEST(Generators, HardDrawsUseFractionsRootsAndNonUnitAngleInputs) {
 
 TEST(Generators, NoProblemRepeatsWithinASheet) {
     for (const Difficulty d : all_difficulties) {
-        const auto exercises = generate_exercises(all_slugs(), 30, d, spec(), 99);
+        const auto exercises = generate_exercises(all_slugs(), 30, d, generator_spec(), 99);
         std::set<std::string> keys;
         for (const auto& e : exercises) keys.insert(canonical_key(e.problem));
         EXPECT_EQ(keys.size(), exercises.size()) << difficulty_name(d);
     }
     // The same check without canonical_key: no two exercises have equal operands.
-    const auto norms = generate_exercises({"norm"}, 60, Difficulty::Easy, spec(), 5);
+    const auto norms = generate_exercises({"norm"}, 60, Difficulty::Easy, generator_spec(), 5);
     for (std::size_t i = 0; i < norms.size(); ++i) {
         for (std::size_t j = i + 1; j < norms.size(); ++j) {
             const bool same = norms[i].problem.kind == norms[j].problem.kind &&
@@ -345,17 +340,17 @@ TEST(Generators, NoProblemRepeatsWithinASheet) {
 }
 
 TEST(Generators, SectionsDrawIndependentlyAndCountsExtendASheet) {
-    const auto alone = keys_of(generate_exercises({"product"}, 3, Difficulty::Medium, spec(), 12));
-    const auto with_others = keys_of(generate_exercises({"norm", "product", "angle"}, 3, Difficulty::Medium, spec(), 12));
+    const auto alone = keys_of(generate_exercises({"product"}, 3, Difficulty::Medium, generator_spec(), 12));
+    const auto with_others = keys_of(generate_exercises({"norm", "product", "angle"}, 3, Difficulty::Medium, generator_spec(), 12));
     ASSERT_EQ(with_others.size(), 9u);
     EXPECT_EQ(alone, std::vector<std::string>(with_others.begin() + 3, with_others.begin() + 6));
-    const auto longer = keys_of(generate_exercises({"product"}, 5, Difficulty::Medium, spec(), 12));
+    const auto longer = keys_of(generate_exercises({"product"}, 5, Difficulty::Medium, generator_spec(), 12));
     ASSERT_EQ(longer.size(), 5u);
     EXPECT_EQ(alone, std::vector<std::string>(longer.begin(), longer.begin() + 3));
 }
 
 TEST(Generators, ATooSmallRangeGivesAClearError) {
-    GeneratorSpec tiny = testing::sections_json_spec();
+    GeneratorSpec tiny = generator_spec();
     DifficultyRange& easy = tiny.difficulties[static_cast<std::size_t>(Difficulty::Easy)];
     easy.axes = {.list = {{0, 0, 1}}, .permute = false};
     easy.angles = {.degrees = {90}};
@@ -371,20 +366,20 @@ TEST(Generators, ATooSmallRangeGivesAClearError) {
 }
 
 TEST(Generators, BadRequestsAreErrors) {
-    EXPECT_THROW(generate_exercises({"norm"}, 0, Difficulty::Easy, spec(), 1), Error);
-    EXPECT_THROW(generate_exercises({"norm", "norm"}, 1, Difficulty::Easy, spec(), 1), Error);
+    EXPECT_THROW(generate_exercises({"norm"}, 0, Difficulty::Easy, generator_spec(), 1), Error);
+    EXPECT_THROW(generate_exercises({"norm", "norm"}, 1, Difficulty::Easy, generator_spec(), 1), Error);
     try {
-        generate_exercises({"norm", "quaternions"}, 1, Difficulty::Easy, spec(), 1);
+        generate_exercises({"norm", "quaternions"}, 1, Difficulty::Easy, generator_spec(), 1);
         FAIL() << "unknown section accepted";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("unknown section 'quaternions'"), std::string::npos) << e.what();
     }
     SplitMix64 rng(1);
-    EXPECT_THROW(draw_problem(Kind::Norm, Difficulty::Easy, spec(), rng, OperandForm::AxisAngle), std::invalid_argument);
+    EXPECT_THROW(draw_problem(Kind::Norm, Difficulty::Easy, generator_spec(), rng, OperandForm::AxisAngle), std::invalid_argument);
 }
 
 TEST(Generators, RestrictedSectionsDrawOnlyTheirKinds) {
-    const auto exercises = generate_exercises({"norm:length", "sums:combine"}, 3, Difficulty::Easy, spec(), 4);
+    const auto exercises = generate_exercises({"norm:length", "sums:combine"}, 3, Difficulty::Easy, generator_spec(), 4);
     ASSERT_EQ(exercises.size(), 6u);
     for (int i = 0; i < 3; ++i) {
         EXPECT_EQ(exercises[static_cast<std::size_t>(i)].problem.kind, Kind::Length);
@@ -422,26 +417,26 @@ TEST(Generators, CanonicalKeyTellsProblemsApart) {
 
 TEST(ResolveSections, SlugsChapterNumbersKindsAndAll) {
     using V = std::vector<std::string>;
-    EXPECT_EQ(resolve_sections({"product", "inverse"}, spec()), (V{"product", "inverse"}));
-    EXPECT_EQ(resolve_sections({"5.c"}, spec()), (V{"product"}));
-    EXPECT_EQ(resolve_sections({"5"}, spec()), (V{"dot", "sums", "product"}));
-    EXPECT_EQ(resolve_sections({"2"}, spec()), (V{"norm", "normalize"}));
-    EXPECT_EQ(resolve_sections({"9.b", "10"}, spec()), (V{"rotate", "matrix"}));
-    EXPECT_EQ(resolve_sections({"length"}, spec()), (V{"norm:length"}));
-    EXPECT_EQ(resolve_sections({"length", "norm"}, spec()), (V{"norm"}));
-    EXPECT_EQ(resolve_sections({"combine", "add"}, spec()), (V{"sums"}));
-    EXPECT_EQ(resolve_sections({"combine", " product "}, spec()), (V{"sums:combine", "product"}));
-    EXPECT_EQ(resolve_sections({"rodrigues", "exp"}, spec()), (V{"matrix:rodrigues", "exponential"}));
-    EXPECT_EQ(resolve_sections({"norm:length"}, spec()), (V{"norm:length"}));
-    EXPECT_EQ(resolve_sections({"sums:combine+add"}, spec()), (V{"sums"}));
-    EXPECT_EQ(resolve_sections({"all"}, spec()), all_slugs());
-    EXPECT_EQ(resolve_sections({"rotate", "all"}, spec()).front(), "rotate");
-    EXPECT_EQ(resolve_sections({"rotate", "all"}, spec()).size(), 14u);
+    EXPECT_EQ(resolve_sections({"product", "inverse"}, generator_spec()), (V{"product", "inverse"}));
+    EXPECT_EQ(resolve_sections({"5.c"}, generator_spec()), (V{"product"}));
+    EXPECT_EQ(resolve_sections({"5"}, generator_spec()), (V{"dot", "sums", "product"}));
+    EXPECT_EQ(resolve_sections({"2"}, generator_spec()), (V{"norm", "normalize"}));
+    EXPECT_EQ(resolve_sections({"9.b", "10"}, generator_spec()), (V{"rotate", "matrix"}));
+    EXPECT_EQ(resolve_sections({"length"}, generator_spec()), (V{"norm:length"}));
+    EXPECT_EQ(resolve_sections({"length", "norm"}, generator_spec()), (V{"norm"}));
+    EXPECT_EQ(resolve_sections({"combine", "add"}, generator_spec()), (V{"sums"}));
+    EXPECT_EQ(resolve_sections({"combine", " product "}, generator_spec()), (V{"sums:combine", "product"}));
+    EXPECT_EQ(resolve_sections({"rodrigues", "exp"}, generator_spec()), (V{"matrix:rodrigues", "exponential"}));
+    EXPECT_EQ(resolve_sections({"norm:length"}, generator_spec()), (V{"norm:length"}));
+    EXPECT_EQ(resolve_sections({"sums:combine+add"}, generator_spec()), (V{"sums"}));
+    EXPECT_EQ(resolve_sections({"all"}, generator_spec()), all_slugs());
+    EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).front(), "rotate");
+    EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).size(), 14u);
 }
 
 TEST(ResolveSections, UnknownNamesListTheValidOnes) {
     try {
-        resolve_sections({"product", "quaternion"}, spec());
+        resolve_sections({"product", "quaternion"}, generator_spec());
         FAIL() << "unknown name accepted";
     } catch (const Error& e) {
         const std::string message = e.what();
@@ -450,19 +445,19 @@ TEST(ResolveSections, UnknownNamesListTheValidOnes) {
             EXPECT_NE(message.find(valid), std::string::npos) << valid << " missing from: " << message;
         }
     }
-    EXPECT_THROW(resolve_sections({}, spec()), Error);
-    EXPECT_THROW(resolve_sections({""}, spec()), Error);
-    EXPECT_THROW(resolve_sections({"5.d"}, spec()), Error);
-    EXPECT_THROW(resolve_sections({"sums:rotation"}, spec()), Error);
+    EXPECT_THROW(resolve_sections({}, generator_spec()), Error);
+    EXPECT_THROW(resolve_sections({""}, generator_spec()), Error);
+    EXPECT_THROW(resolve_sections({"5.d"}, generator_spec()), Error);
+    EXPECT_THROW(resolve_sections({"sums:rotation"}, generator_spec()), Error);
 }
 
 TEST(ResolveSections, SelectorsParseBack) {
-    const SectionSelection s = parse_section_selector("sums:combine", spec());
+    const SectionSelection s = parse_section_selector("sums:combine", generator_spec());
     EXPECT_EQ(s.slug, "sums");
     EXPECT_EQ(s.kinds, std::vector<Kind>{Kind::Combine});
-    EXPECT_EQ(parse_section_selector("matrix", spec()).kinds, (std::vector<Kind>{Kind::Matrix, Kind::Rodrigues}));
-    EXPECT_THROW(parse_section_selector("matrix:norm", spec()), Error);
-    EXPECT_THROW(parse_section_selector("nosuch:norm", spec()), Error);
+    EXPECT_EQ(parse_section_selector("matrix", generator_spec()).kinds, (std::vector<Kind>{Kind::Matrix, Kind::Rodrigues}));
+    EXPECT_THROW(parse_section_selector("matrix:norm", generator_spec()), Error);
+    EXPECT_THROW(parse_section_selector("nosuch:norm", generator_spec()), Error);
 }
 
 } // namespace

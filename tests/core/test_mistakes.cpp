@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/core/check/answer_checker.hpp"
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
@@ -23,7 +24,6 @@
 #include "qtutor/core/input/problem_reader.hpp"
 #include "qtutor/core/solve/solve.hpp"
 #include "support/answer_text.hpp"
-#include "support/generator_spec_fixture.hpp"
 #include "support/random_inputs.hpp"
 
 using namespace qtutor;
@@ -201,14 +201,9 @@ TEST(MistakeValues, RotationMatrices) {
 
 namespace {
 
-const GeneratorSpec& spec() {
-    static const GeneratorSpec s = qtutor::testing::sections_json_spec();
-    return s;
-}
-
 std::vector<std::string> all_slugs() {
     std::vector<std::string> slugs;
-    for (const auto& section : spec().sections) slugs.push_back(section.slug);
+    for (const auto& section : generator_spec().sections) slugs.push_back(section.slug);
     return slugs;
 }
 
@@ -336,7 +331,7 @@ TEST(MistakeNamed, EveryMistakeOnGeneratedAndRandomExercises) {
     Tally tally;
     for (const Difficulty d : all_difficulties) {
         for (std::uint64_t seed = 0; seed < 4; ++seed) {
-            for (const auto& e : generate_exercises(all_slugs(), 4, d, spec(), 1000 + seed)) check_exercise(e.problem, tally);
+            for (const auto& e : generate_exercises(all_slugs(), 4, d, generator_spec(), 1000 + seed)) check_exercise(e.problem, tally);
         }
     }
     const int generated = tally.exercises;

@@ -7,20 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/check/mistakes.hpp"
 #include "qtutor/core/practice/practice_session.hpp"
 #include "support/answer_text.hpp"
-#include "support/generator_spec_fixture.hpp"
 
 namespace qtutor {
 namespace {
-
-const GeneratorSpec& spec() {
-    static const GeneratorSpec s = testing::sections_json_spec();
-    return s;
-}
 
 PracticeOptions options(std::vector<std::string> sections, int count, std::uint64_t seed) {
     PracticeOptions o;
@@ -32,7 +27,7 @@ PracticeOptions options(std::vector<std::string> sections, int count, std::uint6
 
 std::vector<std::string> all_slugs() {
     std::vector<std::string> slugs;
-    for (const auto& section : spec().sections) slugs.push_back(section.slug);
+    for (const auto& section : generator_spec().sections) slugs.push_back(section.slug);
     return slugs;
 }
 
@@ -53,7 +48,7 @@ std::string key_of(const PracticeItem& item) {
 
 // Plays a session answering every exercise right at once; the keys of what it showed.
 std::vector<std::string> play_right(const PracticeOptions& o) {
-    PracticeSession session(o, spec());
+    PracticeSession session(o, generator_spec());
     std::vector<std::string> keys;
     while (!session.over()) {
         keys.push_back(key_of(session.current()));
@@ -77,7 +72,7 @@ TEST(PracticeSession, SameSeedSameSessionOtherSeedAnother) {
 
 TEST(PracticeSession, EachRoundVisitsDifferentKindsInChapterOrder) {
     // 18 kinds: a session of 18 shows each once, in chapter order.
-    PracticeSession session(options(all_slugs(), 18, 5), spec());
+    PracticeSession session(options(all_slugs(), 18, 5), generator_spec());
     std::vector<Kind> kinds;
     while (!session.over()) {
         kinds.push_back(session.current().exercise.problem.kind);
@@ -90,7 +85,7 @@ TEST(PracticeSession, EachRoundVisitsDifferentKindsInChapterOrder) {
 }
 
 TEST(PracticeSession, ExerciseSeedsComeFromTheSessionSeed) {
-    PracticeSession session(options({"product"}, 2, 9), spec());
+    PracticeSession session(options({"product"}, 2, 9), generator_spec());
     EXPECT_EQ(session.current().seed, derive_seed(9, "exercise-1"));
     EXPECT_EQ(session.current().number, 1);
     EXPECT_EQ(session.current().exercise.id, "product-1");
@@ -99,7 +94,7 @@ TEST(PracticeSession, ExerciseSeedsComeFromTheSessionSeed) {
 
 TEST(PracticeSession, AWrongKindComesBackOnceWithNewNumbers) {
     // Four kinds from two sections, one of each: nothing of a kind is still to come.
-    PracticeSession session(options({"product", "norm", "dot", "rotation"}, 4, 11), spec());
+    PracticeSession session(options({"product", "norm", "dot", "rotation"}, 4, 11), generator_spec());
     const PracticeItem first = session.current();
     EXPECT_EQ(session.answer(wrong_answer(first)).verdict != Verdict::Correct, true);
     EXPECT_EQ(session.remaining(), 3u);
@@ -130,12 +125,12 @@ TEST(PracticeSession, AWrongKindComesBackOnceWithNewNumbers) {
 }
 
 TEST(PracticeSession, SkipAndTheWholeSolutionBringTheKindBack) {
-    PracticeSession skipped(options({"product", "norm"}, 2, 2), spec());
+    PracticeSession skipped(options({"product", "norm"}, 2, 2), generator_spec());
     skipped.skip();
     EXPECT_TRUE(skipped.next());
     EXPECT_EQ(skipped.remaining(), 1u); // the comeback after the one planned exercise left
 
-    PracticeSession shown(options({"product", "norm"}, 2, 2), spec());
+    PracticeSession shown(options({"product", "norm"}, 2, 2), generator_spec());
     shown.show_steps();
     shown.answer(right_answer(shown.current()));
     EXPECT_FALSE(shown.items().back().solved_unaided());
@@ -145,7 +140,7 @@ TEST(PracticeSession, SkipAndTheWholeSolutionBringTheKindBack) {
 
 TEST(PracticeSession, AKindStillToComeIsNotAddedAgain) {
     // Only products: the next planned product is the comeback.
-    PracticeSession session(options({"product"}, 3, 4), spec());
+    PracticeSession session(options({"product"}, 3, 4), generator_spec());
     session.answer(wrong_answer(session.current()));
     session.skip();
     EXPECT_TRUE(session.next());
@@ -160,7 +155,7 @@ TEST(PracticeSession, AKindStillToComeIsNotAddedAgain) {
 
 TEST(PracticeSession, EverySessionEndsWithinTwiceTheCount) {
     for (const std::uint64_t seed : {1u, 2u, 3u}) {
-        PracticeSession session(options(all_slugs(), 10, seed), spec());
+        PracticeSession session(options(all_slugs(), 10, seed), generator_spec());
         int guard = 0;
         while (!session.over() && guard++ < 1000) {
             session.skip();
@@ -172,7 +167,7 @@ TEST(PracticeSession, EverySessionEndsWithinTwiceTheCount) {
 }
 
 TEST(PracticeSession, HintsRevealTheStepsOneAtATime) {
-    PracticeSession session(options({"product"}, 1, 8), spec());
+    PracticeSession session(options({"product"}, 1, 8), generator_spec());
     const std::size_t steps = step_count(session.current().solution);
     ASSERT_GT(steps, 3u); // 4 steps, 3 of them nested in the third
     for (std::size_t i = 1; i <= steps; ++i) EXPECT_EQ(session.hint(), std::optional<std::size_t>(i));
@@ -190,7 +185,7 @@ TEST(PracticeSession, StepCountCountsNestedSteps) {
 }
 
 TEST(PracticeSession, AnUnreadableAnswerDoesNotCount) {
-    PracticeSession session(options({"product"}, 1, 6), spec());
+    PracticeSession session(options({"product"}, 1, 6), generator_spec());
     EXPECT_EQ(session.answer("[1, 2, 3").verdict, Verdict::Invalid);
     EXPECT_EQ(session.current().outcome, PracticeOutcome::Open);
     EXPECT_EQ(session.current().wrong_attempts(), 0);
@@ -206,7 +201,7 @@ TEST(PracticeSession, AnUnreadableAnswerDoesNotCount) {
 
 TEST(PracticeSession, SummaryCountsScoreHintsMistakesAndSections) {
     // product, then norm: a round keeps the order of the sections.
-    PracticeSession session(options({"product", "norm:norm"}, 2, 21), spec());
+    PracticeSession session(options({"product", "norm:norm"}, 2, 21), generator_spec());
     const PracticeItem product = session.current();
     ASSERT_EQ(product.exercise.problem.kind, Kind::Product);
     const std::vector<Mistake> mistakes = common_mistakes(product.exercise.problem);
@@ -243,7 +238,7 @@ TEST(PracticeSession, SummaryCountsScoreHintsMistakesAndSections) {
 
 TEST(PracticeSession, ReviewListsSectionsInChapterOrder) {
     // Product, norm and length: all three kinds are planned, the product first.
-    PracticeSession session(options({"product", "norm"}, 3, 3), spec());
+    PracticeSession session(options({"product", "norm"}, 3, 3), generator_spec());
     EXPECT_EQ(session.current().exercise.problem.kind, Kind::Product);
     while (!session.over()) {
         session.skip();
@@ -254,7 +249,7 @@ TEST(PracticeSession, ReviewListsSectionsInChapterOrder) {
 }
 
 TEST(PracticeSession, ActionsOnAFinishedExerciseAreBugs) {
-    PracticeSession session(options({"product"}, 1, 1), spec());
+    PracticeSession session(options({"product"}, 1, 1), generator_spec());
     EXPECT_THROW(session.next(), std::logic_error); // still open
     session.answer(right_answer(session.current()));
     EXPECT_THROW(session.answer("1"), std::logic_error);
@@ -263,10 +258,10 @@ TEST(PracticeSession, ActionsOnAFinishedExerciseAreBugs) {
 }
 
 TEST(PracticeSession, BadOptionsAreErrors) {
-    EXPECT_THROW(PracticeSession(options({"product"}, 0, 1), spec()), Error);
-    EXPECT_THROW(PracticeSession(options({"product"}, 101, 1), spec()), Error);
-    EXPECT_THROW(PracticeSession(options({"nonsense"}, 3, 1), spec()), Error);
-    EXPECT_THROW(PracticeSession(options({}, 3, 1), spec()), Error);
+    EXPECT_THROW(PracticeSession(options({"product"}, 0, 1), generator_spec()), Error);
+    EXPECT_THROW(PracticeSession(options({"product"}, 101, 1), generator_spec()), Error);
+    EXPECT_THROW(PracticeSession(options({"nonsense"}, 3, 1), generator_spec()), Error);
+    EXPECT_THROW(PracticeSession(options({}, 3, 1), generator_spec()), Error);
 }
 
 } // namespace

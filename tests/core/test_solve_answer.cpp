@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/core/solve/solve.hpp"
-#include "support/generator_spec_fixture.hpp"
 #include "support/random_inputs.hpp"
 
 namespace qtutor {
@@ -40,7 +40,7 @@ void expect_same_answer(const Problem& problem, const std::string& what) {
 }
 
 TEST(SolveAnswer, EqualsTheWorkedSolutionsAnswerOnGeneratedSheets) {
-    const GeneratorSpec spec = testing::sections_json_spec();
+    const GeneratorSpec& spec = generator_spec();
     std::vector<std::string> sections;
     for (const auto& section : spec.sections) sections.push_back(section.slug);
     int checked = 0;
