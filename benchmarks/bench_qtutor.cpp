@@ -159,7 +159,7 @@ const std::vector<std::string>& bench_sections() {
 const SheetVariant& bench_variant() {
     static const SheetVariant variant = [] {
         const std::uint64_t seed = derive_seed(1, "s0001");
-        return SheetVariant{StudentInfo{"s0001", "Ana García"}, seed,
+        return SheetVariant{Student{"s0001", "Ana García"}, seed,
                             solved_exercises(bench_sections(), 2, Difficulty::Medium, generator_spec(), seed)};
     }();
     return variant;
@@ -211,7 +211,7 @@ void BM_SheetJob(benchmark::State& state, SheetThreads threads) {
     options.sections = bench_sections();
     options.header = SheetHeader{"Homework 7", "", "", "", 1};
     options.threads = threads;
-    const std::vector<StudentInfo> roster{{"s0001", "Ana García"}};
+    const std::vector<Student> roster{{"s0001", "Ana García"}};
     for (auto _ : state) {
         MemorySheetSink sink;
         benchmark::DoNotOptimize(run_sheet_job(roster, options, sink));

@@ -22,7 +22,7 @@ using qtutor::testing::sample_header;
 
 namespace {
 
-const std::vector<StudentInfo> two_students{{"s1", "Ana"}, {"s2", "Wei"}};
+const std::vector<Student> two_students{{"s1", "Ana"}, {"s2", "Wei"}};
 
 SheetJobOptions options_for(std::set<SheetFormat> formats, std::vector<std::string> section_names = {"all"}) {
     SheetJobOptions options;
@@ -74,7 +74,7 @@ TEST(SheetJob, TwoStudentsInMarkdownAndJsonGetTheirFilesAndTheClassKey) {
 }
 
 TEST(SheetJob, SequentialWritesTheSameBytesAsParallel) {
-    const std::vector<StudentInfo> roster{{"a", "A"}, {"b", "B"}, {"c", "C"}};
+    const std::vector<Student> roster{{"a", "A"}, {"b", "B"}, {"c", "C"}};
     SheetJobOptions options = options_for({SheetFormat::Markdown, SheetFormat::Latex, SheetFormat::Pdf,
                                            SheetFormat::Json, SheetFormat::Html, SheetFormat::Moodle},
                                           {"product", "rotate", "matrix"});

@@ -115,10 +115,7 @@ int run_sheet(const SheetOptions& options) {
             return compile_pdf(program, latex, file);
         };
     }
-    std::vector<StudentInfo> roster;
-    if (!options.students.empty()) {
-        for (auto& entry : read_roster(options.students)) roster.push_back({std::move(entry.id), std::move(entry.name)});
-    }
+    const std::vector<Student> roster = options.students.empty() ? std::vector<Student>{} : read_roster(options.students);
     job.roster_name = options.students;
     job.header = SheetHeader{options.title, options.school, options.course, options.date, options.points};
     job.header.pictures = !options.no_pictures;

@@ -2,6 +2,7 @@
 # checking and practice. Standard library only. One list per folder (doc/ARCHITECTURE.md).
 set(QTUTOR_CORE_BASE_SOURCES
   base/random.cpp
+  base/utf8.cpp
 )
 
 set(QTUTOR_CORE_MATH_SOURCES
@@ -47,9 +48,11 @@ set(QTUTOR_CORE_SOLVE_SOURCES
 
 set(QTUTOR_CORE_INPUT_SOURCES
   input/answer_reader.cpp
+  input/expression_parser.cpp
   input/input_lexer.cpp
   input/input_parser.cpp
   input/problem_reader.cpp
+  input/written_answer.cpp
 )
 
 set(QTUTOR_CORE_GENERATE_SOURCES

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "qtutor/core/generate/solved_exercises.hpp"
+#include "qtutor/core/model/student.hpp"
 #include "qtutor/render/print/expr_printer.hpp"
 #include "qtutor/render/sheet/template_set.hpp"
 
@@ -22,15 +23,9 @@ struct SheetHeader {
     bool pictures = true; // answer keys draw the rotation exercises (sheet_pictures.hpp)
 };
 
-// One student of a roster.
-struct StudentInfo {
-    std::string id;
-    std::string name;
-};
-
 // One student's version of the sheet (or the only one, without a roster).
 struct SheetVariant {
-    std::optional<StudentInfo> student;
+    std::optional<Student> student;
     std::uint64_t seed = 0;
     std::vector<SolvedExercise> items;
 };

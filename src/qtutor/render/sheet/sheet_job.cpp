@@ -208,16 +208,16 @@ static_assert(rows_are_well_formed(), "per-variant rows write documents, class r
 
 // What a variant is made from and where its files go.
 struct VariantPlan {
-    std::optional<StudentInfo> student;
+    std::optional<Student> student;
     fs::path folder; // empty for the anonymous sheet
     std::uint64_t seed;
 };
 
-std::vector<VariantPlan> plan_variants(const std::vector<StudentInfo>& roster, const SheetJobOptions& options) {
+std::vector<VariantPlan> plan_variants(const std::vector<Student>& roster, const SheetJobOptions& options) {
     if (roster.empty()) return {VariantPlan{std::nullopt, {}, options.seed}};
     std::vector<VariantPlan> plans;
     std::map<std::string, std::string> id_of_folder;
-    for (const StudentInfo& student : roster) {
+    for (const Student& student : roster) {
         const std::string folder = safe_file_name(student.id);
         const auto [it, inserted] = id_of_folder.emplace(folder, student.id);
         if (!inserted) {
@@ -305,7 +305,7 @@ std::set<SheetFormat> parse_sheet_formats(const std::vector<std::string>& names)
     return formats;
 }
 
-std::size_t run_sheet_job(const std::vector<StudentInfo>& roster, const SheetJobOptions& options, SheetSink& sink,
+std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOptions& options, SheetSink& sink,
                           const SheetProgress& progress) {
     if (options.formats.contains(SheetFormat::Pdf) && !options.compile_pdf) {
         throw std::invalid_argument("run_sheet_job: pdf needs compile_pdf");

@@ -63,7 +63,7 @@ struct SheetJobOptions {
 // when two ids would share a folder, and what generating, solving, rendering,
 // compiling and the sink throw, leaving the sink with part of the files;
 // std::invalid_argument for pdf without compile_pdf.
-std::size_t run_sheet_job(const std::vector<StudentInfo>& roster, const SheetJobOptions& options, SheetSink& sink,
+std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOptions& options, SheetSink& sink,
                           const SheetProgress& progress = {});
 
 } // namespace qtutor
