@@ -5,6 +5,7 @@
 #include <string_view>
 #include <utility>
 
+#include "qtutor/core/check/answer_checker.hpp"
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/render/print/answer_display.hpp"
 #include "qtutor/catalog/content_catalog.hpp"
@@ -49,17 +50,14 @@ json student_json(const SheetVariant& variant) {
 } // namespace
 
 CheckPolicy answer_key_policy(const Solution& solution) {
-    CheckPolicy policy;
-    policy.significant_figures = 3;
+    // The kind's default: 3 significant figures, and −q for the kinds whose answer is a rotation.
+    CheckPolicy policy = default_check_policy(solution.problem.kind);
     // Decimal tolerance a checker applies to approximate answers: angles in degrees
     // are written with fewer places than other values.
     const auto& values = solution.answer.values;
     if (std::any_of(values.begin(), values.end(), [](const Number& n) { return !n.is_exact(); })) {
         policy.absolute_tolerance = solution.answer.shape == AnswerShape::Angle ? 0.05 : 0.001;
     }
-    // q and −q are the same rotation.
-    const Kind kind = solution.problem.kind;
-    policy.accept_negated = kind == Kind::Rotation || kind == Kind::Exp;
     return policy;
 }
 
