@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "qtutor/core/base/utf8.hpp"
 #include "qtutor/core/generate/generator_spec.hpp"
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/render/print/answer_display.hpp"
@@ -35,24 +36,15 @@ bool is_control(char c) { return (static_cast<unsigned char>(c) < 0x20) || c == 
 // (TeX rejects most; a blank line would end a paragraph) made spaces.
 std::string clean_text(std::string_view text, std::string_view replacement) {
     std::string out;
-    std::size_t i = 0;
-    while (i < text.size()) {
-        const auto lead = static_cast<unsigned char>(text[i]);
-        std::size_t length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
-        bool valid = length > 0 && i + length <= text.size() && !(lead == 0xC0 || lead == 0xC1 || lead > 0xF4);
-        for (std::size_t k = 1; valid && k < length; ++k) valid = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
-        if (!valid) {
+    for_each_codepoint(text, [&](const Utf8Char& c, std::size_t at) {
+        if (!c.valid) {
             out += replacement;
-            ++i;
-            continue;
-        }
-        if (length == 1 && is_control(text[i])) {
+        } else if (c.size == 1 && is_control(text[at])) {
             out += ' ';
         } else {
-            out.append(text.substr(i, length));
+            out.append(text.substr(at, c.size));
         }
-        i += length;
-    }
+    });
     return out;
 }
 
