@@ -193,6 +193,16 @@ TEST(HtmlDocuments, ControlCharactersAndBrokenUtf8DoNotReachThePage) {
     EXPECT_NE(page.find("<h1>Line one  line two  \uFFFD end</h1>"), std::string::npos);
 }
 
+TEST(HtmlDocuments, OverlongFormsAndSurrogatesAreBrokenUtf8Too) {
+    // The one rule of core/base/utf8: each byte of a surrogate (ED A0 80) or of an
+    // overlong form (E0 80 80, C0 AF) is one invalid byte.
+    SheetHeader header = sample_header();
+    header.title = "a\xed\xa0\x80" "b\xe0\x80\x80" "c\xc0\xaf" "d";
+    const SheetVariant variant = make_variant(Difficulty::Easy, 1, 1, std::nullopt, {"norm"});
+    const std::string page = render_worksheet(header, variant, DocumentFormat::Html, TemplateSet::built_in());
+    EXPECT_NE(page.find("<h1>a\uFFFD\uFFFD\uFFFDb\uFFFD\uFFFD\uFFFDc\uFFFD\uFFFDd</h1>"), std::string::npos);
+}
+
 TEST(HtmlDocuments, AnswerKeyHoldsEveryFormulaAsTexInAMathElement) {
     const TemplateSet templates = TemplateSet::built_in();
     const SheetVariant variant = all_sections(11);
