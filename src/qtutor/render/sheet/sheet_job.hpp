@@ -16,7 +16,8 @@
 
 // The sheet use case: a class list and the sheet's options in, every
 // variant's and the class's files out, through a SheetSink. `qtutor sheet`,
-// the tests, the benchmark and the browser build all call run_sheet_job.
+// the tests and the benchmark call run_sheet_job; a build without threads or
+// a disk (the browser) can too, with SheetThreads::sequential and a MemorySheetSink.
 namespace qtutor {
 
 // The formats a sheet is written in.
