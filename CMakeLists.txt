@@ -19,6 +19,10 @@ option(QTUTOR_SANITIZE "Build every target with AddressSanitizer and UndefinedBe
 # report stops the program (a test cannot pass over it).
 if(QTUTOR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Under -fsanitize=null GCC does not take "a function's address is not null" as a
+  # constant expression; the static_asserts that check tables for missing functions
+  # are then left to the other builds, which compile the same tables.
+  add_compile_definitions(QTUTOR_NULL_SANITIZER)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
   # GCC's instrumentation makes -Wmaybe-uninitialized report std::regex and std::function falsely.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -46,7 +46,9 @@ constexpr bool complete() {
     }
     return true;
 }
+#ifndef QTUTOR_NULL_SANITIZER // see CMakeLists.txt
 static_assert(complete(), "kind registry: one complete row per Kind, in Kind order");
+#endif
 
 } // namespace
 

@@ -203,8 +203,10 @@ constexpr bool rows_are_well_formed() {
     }
     return true;
 }
+#ifndef QTUTOR_NULL_SANITIZER // see CMakeLists.txt
 static_assert(rows_are_well_formed(), "per-variant rows write documents, class rows start a file; "
                                       "rows of one document share a lane");
+#endif
 
 // What a variant is made from and where its files go.
 struct VariantPlan {
