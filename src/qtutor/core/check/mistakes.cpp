@@ -21,7 +21,8 @@ namespace qtutor::mistakes {
 
 namespace {
 
-constexpr std::array<std::string_view, 39> keys{{
+// Its size follows from the rows, so a new row needs nothing else.
+constexpr auto keys = std::to_array<std::string_view>({
     "parts.scalar_last",
     "from_parts.scalar_last",
     "norm.is_length",
@@ -61,7 +62,7 @@ constexpr std::array<std::string_view, 39> keys{{
     "rodrigues.half_angle",
     "rodrigues.degrees_as_radians",
     "rodrigues.sin_cos_swapped",
-}};
+});
 
 using solvers::values_of;
 

@@ -78,7 +78,8 @@ constexpr bool pictures_have_a_turn() {
 }
 static_assert(pictures_have_a_turn(), "kinds: a picture needs a vector, quaternion or matrix answer");
 
-constexpr std::array<OperandName, 9> operand_names{{
+// Its size follows from the rows, so a new row needs nothing else.
+constexpr auto operand_names = std::to_array<OperandName>({
     {"Q", Operand::Quaternion, OperandField::Quaternions},
     {"Q1", Operand::Quaternion, OperandField::Quaternions},
     {"Q2", Operand::Quaternion, OperandField::Quaternions},
@@ -88,7 +89,7 @@ constexpr std::array<OperandName, 9> operand_names{{
     {"AXIS", Operand::Vector, OperandField::Axis},
     {"ANGLE", Operand::Angle, OperandField::Angle},
     {"VECTOR", Operand::Vector, OperandField::Vector},
-}};
+});
 
 std::vector<std::string_view> split(std::string_view text, std::string_view separator) {
     std::vector<std::string_view> parts;
