@@ -57,6 +57,9 @@ find_package(CLI11 REQUIRED)
 find_package(KainjowMustache REQUIRED)
 find_package(Fccp REQUIRED)
 find_package(Threads REQUIRED)
+# Big integers under the exact numbers: Boost.Multiprecision, header-only (Debian libboost-dev),
+# used by one file of core (math/integer.cpp), so core's headers still need only the standard library.
+find_package(Boost 1.71 REQUIRED)
 # Line editing and history at the `qtutor practice` prompt (Debian libedit-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Libedit REQUIRED IMPORTED_TARGET libedit)

@@ -196,12 +196,12 @@ TEST(HostileKeys, AbsurdNumbersAndSizesAreRefused) {
         {with("\"version\": 1", "\"version\": 1.0000000000000002"), "key.json: version: 1.0000000000000002 is not supported"},
         {with("\"value\": [4, 3, 4, 7]", "\"value\": [4, 3, 4, 1e308]"), item + "answer.value[3]: the stored answer 1e+308 differs"},
         {with("\"value\": [4, 3, 4, 7]", "\"value\": [4, 3, 4, 7.000001]"), item + "answer.value[3]: the stored answer 7.000001 differs"},
-        {with("\"exact\": [\"4\", \"3\", \"4\", \"7\"]", "\"exact\": [\"4\", \"3\", \"4\", \"99999999999999999999\"]"), item + "answer.exact[3]: cannot be read: number too large"},
-        {with("\"exact\": [\"4\", \"3\", \"4\", \"7\"]", "\"exact\": [\"4\", \"3\", \"4\", \"sqrt(99999999999999999)\"]"), item + "answer.exact[3]: cannot be read"},
-        // Operands beyond the exact range: as input, and while they are multiplied.
-        {with("[2,1,0,1]", "[sqrt(9223372036854775807),1,0,1]"), item + "parameters.operands: cannot be read back: operand 1 (Q1): number too large for exact arithmetic"},
-        {with("[2,1,0,1]", "[99999999999999999999,1,0,1]"), item + "parameters.operands: cannot be read back: operand 1 (Q1): number too large"},
-        {with("[2,1,0,1]", "[9223372036854775807,1,0,1]"), item + "parameters.operands: cannot be solved: number too large for exact arithmetic"},
+        // Long numbers are read exactly and compared with a fresh solve; the key's length limits refuse the absurd.
+        {with("\"exact\": [\"4\", \"3\", \"4\", \"7\"]", "\"exact\": [\"4\", \"3\", \"4\", \"99999999999999999999\"]"), item + "answer.exact[3]: the stored answer '99999999999999999999' differs from a fresh solve of the operands (7)"},
+        {with("\"exact\": [\"4\", \"3\", \"4\", \"7\"]", "\"exact\": [\"4\", \"3\", \"4\", \"sqrt(99999999999999999)\"]"), item + "answer.exact[3]: the stored answer 'sqrt(99999999999999999)' differs"},
+        {with("\"exact\": [\"4\", \"3\", \"4\", \"7\"]", "\"exact\": [\"4\", \"3\", \"4\", \"" + std::string(10'001, '9') + "\"]"), item + "answer.exact[3]: expected a string of at most 500 bytes"},
+        {with("[2,1,0,1]", "[sqrt(9223372036854775807),1,0,1]"), item + "answer.value[0]: the stored answer 4 differs from a fresh solve of the operands (9111001498)"},
+        {with("[2,1,0,1]", "[" + std::string(10'001, '9') + ",1,0,1]"), item + "parameters.operands[0]: longer than 500 bytes"},
         // Sizes that would take gigabytes or minutes.
         {with("\"Hand-written\"", json(std::string(10'000'000, 't')).dump()), "key.json: title: longer than 1000 bytes"},
         {with("\"[3,1,2,1]\"", json("[3,1,2,1" + std::string(10'000'000, ' ') + "]").dump()), item + "parameters.operands[1]: longer than 500 bytes"},
@@ -287,41 +287,46 @@ TEST(HostileRoster, AHostileRosterIsOneError) {
     EXPECT_EQ(roster_error(std::string("id,name\ns1,A\0B\n", 15)), "");
 }
 
-TEST(HostileNumbers, SolveComputesExactlyUpToTheRangeAndRefusesBeyondIt) {
+// What 64 bits could not hold is computed exactly (the answers checked with Python's
+// integers); only the digit limit and approximate angles beyond trust are refused.
+TEST(HostileNumbers, SolveComputesExactlyAtAnySizeAndRefusesOnlyTheAbsurd) {
     struct Case {
         std::vector<std::string> args;
         std::string answer; // "" when refused
     };
+    const std::string too_long(10'001, '9');
+    const std::string half_limit = "1" + std::string(5'001, '0');
     const std::vector<Case> cases{
-        // The largest components are negated, added and multiplied exactly while they fit.
         {{"conjugate", "[9223372036854775807,9223372036854775807,-9223372036854775807,1]"},
          "q̃ = [9223372036854775807, −9223372036854775807, 9223372036854775807, −1]"},
         {{"norm", "[3037000499,0,0,0]"}, "N(q) = 9223372030926249001"},
-        {{"product", "[3037000499,0,0,0]", "[3037000499,0,0,0]"}, "q₁q₂ = [9223372030926249001, 0, 0, 0]"},
         {{"length", "[sqrt(4611686018427387904),0,0,0]"}, "L(q) = 2147483648"},
-        {{"add", "[9223372036854775806,0,0,0]", "[1,0,0,0]"}, "q₁ + q₂ = [9223372036854775807, 0, 0, 0]"},
-        // One past: refused, never wrapped.
-        {{"norm", "[3037000500,0,0,0]"}, ""},
-        {{"product", "[3037000500,0,0,0]", "[3037000500,0,0,0]"}, ""},
-        {{"add", "[9223372036854775807,0,0,0]", "[1,0,0,0]"}, ""},
-        {{"norm", "[-9223372036854775808,0,0,0]"}, ""},
-        {{"norm", "[9223372036854775808,0,0,0]"}, ""},
-        {{"length", "[sqrt(9223372036854775807),0,0,0]"}, ""},
-        {{"add", "[1/9223372036854775807,0,0,0]", "[1/9223372036854775806,0,0,0]"}, ""},
-        {{"norm", "[0.0000000000000000000001,0,0,0]"}, ""},
-        {{"inverse", "[1,9223372036854775807,0,0]"}, ""},
-        {{"matrix", "[2147483648,2147483648,2147483648,2147483648]"}, ""},
-        {{"rotate", "[1,1,1,1]", "(9223372036854775807,0,0)"}, ""},
-        {{"combine", "9223372036854775807", "[2,0,0,0]", "1", "[0,0,0,0]"}, ""},
-        {{"rotation", "(9223372036854775807,9223372036854775807,0)", "90"}, ""},
+        // One past 64 bits, and far past: exact.
+        {{"norm", "[3037000500,0,0,0]"}, "N(q) = 9223372037000250000"},
+        {{"product", "[3037000500,0,0,0]", "[3037000500,0,0,0]"}, "q₁q₂ = [9223372037000250000, 0, 0, 0]"},
+        {{"add", "[9223372036854775807,0,0,0]", "[1,0,0,0]"}, "q₁ + q₂ = [9223372036854775808, 0, 0, 0]"},
+        {{"norm", "[-9223372036854775808,0,0,0]"}, "N(q) = 85070591730234615865843651857942052864"},
+        {{"length", "[sqrt(9223372036854775807),0,0,0]"}, "L(q) = 7√188232082384791343"},
+        {{"add", "[1/9223372036854775807,0,0,0]", "[1/9223372036854775806,0,0,0]"},
+         "q₁ + q₂ = [18446744073709551613/85070591730234615838173535747377725442, 0, 0, 0]"},
+        {{"inverse", "[1,9223372036854775807,0,0]"},
+         "q⁻¹ = [1/85070591730234615847396907784232501250, −9223372036854775807/85070591730234615847396907784232501250, 0, 0]"},
+        {{"matrix", "[2147483648,2147483648,2147483648,2147483648]"}, "R = [[0, 0, 1], [1, 0, 0], [0, 1, 0]]"},
+        {{"rotate", "[1,1,1,1]", "(9223372036854775807,0,0)"}, "u⃗′ = (0, 9223372036854775807, 0)"},
+        {{"combine", "9223372036854775807", "[2,0,0,0]", "1", "[0,0,0,0]"},
+         "9223372036854775807q₁ + q₂ = [18446744073709551614, 0, 0, 0]"},
+        {{"rotation", "(9223372036854775807,9223372036854775807,0)", "90"}, "q = [√2/2, 1/2, 1/2, 0]"},
+        // Beyond the digit limit: refused with the limit named.
+        {{"norm", "[" + too_long + ",0,0,0]"}, ""},
+        {{"norm", "[" + half_limit + ",0,0,0]"}, ""},
         // Huge angles: reduced exactly (10^18° = 2,777,777,777,777,777·360° + 280°), never
         // through a double that has lost every digit of the turn.
         {{"rotation", "(1,0,0)", "1000000000000000000"}, "q ≈ [0.7660, −0.6428, 0, 0]"},
         {{"rotation", "(1,0,0)", "1000000000000000620"}, "q = [0, −1, 0, 0]"},
         {{"rotation", "(1,0,0)", "-999999999999999999/7"}, "q ≈ [−0.8526, −0.5225, 0, 0]"},
+        {{"rotation", "(1,0,0)", "99999999999999999999999"}, "q ≈ [0.7604, −0.6494, 0, 0]"}, // half-angle 319.5°
         // An approximate angle so large that its conversion from radians has lost the 4th decimal.
         {{"rotation", "(1,0,0)", "1000000000000rad"}, ""},
-        {{"rotation", "(1,0,0)", "99999999999999999999999"}, ""},
     };
     for (const auto& c : cases) {
         const auto r = qtutor_run("solve", c.args);
@@ -330,6 +335,9 @@ TEST(HostileNumbers, SolveComputesExactlyUpToTheRangeAndRefusesBeyondIt) {
             EXPECT_EQ(r.status, 2) << what << ": " << r.out;
             EXPECT_EQ(r.out, "") << what;
             EXPECT_EQ(r.err.rfind("qtutor: error: ", 0), 0U) << what << ": " << r.err;
+            if (c.args.at(0) == "norm") {
+                EXPECT_CONTAINS(r.err, "more than 10000 digits");
+            }
         } else {
             EXPECT_EQ(r.status, 0) << what << ": " << r.err;
             EXPECT_CONTAINS(r.out, "Answer: " + c.answer);

@@ -159,13 +159,13 @@ TEST(SolveCommand, MalformedInputShowsWhere) {
     EXPECT_NE(wide.err.find("  [√2,−1,x,3]\n         ^\n"), std::string::npos) << wide.err;
 }
 
-TEST(SolveCommand, NumbersBeyondTheExactRangeAreRefused) {
-    const auto literal = solve({"norm", "[99999999999999999999,0,0,0]"});
+TEST(SolveCommand, OnlyNumbersBeyondTheDigitLimitAreRefused) {
+    const auto literal = solve({"norm", "[" + std::string(10'001, '9') + ",0,0,0]"});
     EXPECT_EQ(literal.status, 2);
-    EXPECT_NE(literal.err.find("too large"), std::string::npos) << literal.err;
-    // Fits as input, overflows while squaring: refused, never wrapped.
+    EXPECT_EQ(literal.out, "");
+    EXPECT_NE(literal.err.find("number too large: more than 10000 digits"), std::string::npos) << literal.err;
+    // Fits 64 bits as input, not when squared: exact (3.2·10^19, checked by hand).
     const auto computed = solve({"norm", "[4000000000,4000000000,0,0]"});
-    EXPECT_EQ(computed.status, 2);
-    EXPECT_NE(computed.err.find("too large"), std::string::npos) << computed.err;
-    EXPECT_EQ(computed.out, "");
+    EXPECT_EQ(computed.status, 0) << computed.err;
+    EXPECT_NE(computed.out.find("Answer: N(q) = 32000000000000000000"), std::string::npos) << computed.out;
 }

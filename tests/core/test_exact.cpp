@@ -25,12 +25,18 @@ TEST(Rational, ReducesAndKeepsSignInNumerator) {
     EXPECT_LT(Rational(1, 3), Rational(1, 2));
 }
 
-TEST(Rational, OverflowIsReportedNotWrapped) {
+TEST(Rational, BeyondSixtyFourBitsStaysExact) {
     const Rational big(std::numeric_limits<std::int64_t>::max());
-    EXPECT_THROW(big + Rational(1), OverflowError);
-    EXPECT_THROW(big * Rational(2), OverflowError);
-    EXPECT_THROW(Rational(std::numeric_limits<std::int64_t>::min()), OverflowError);
-    // Cross-cancelling keeps products that fit exact.
+    EXPECT_EQ((big + Rational(1)).num().to_string(), "9223372036854775808");
+    EXPECT_EQ((big * Rational(2)).num().to_string(), "18446744073709551614");
+    EXPECT_EQ(big * Rational(2) / Rational(2), big);
+    EXPECT_TRUE((big * Rational(2) / Rational(2)).num().is_small()); // back on the fast path
+    EXPECT_EQ(Rational(std::numeric_limits<std::int64_t>::min()).num().to_string(), "-9223372036854775808");
+    EXPECT_EQ(Rational(1, 3) + Rational(1, big.num() * big.num()),
+              Rational(big.num() * big.num() + 3, big.num() * big.num() * 3));
+    EXPECT_LT(Rational(1, big.num() * big.num()), Rational(1, big.num() * big.num() - 1));
+    EXPECT_NEAR(Rational(big.num() * big.num() * 3, big.num() * big.num()).to_double(), 3.0, 1e-15);
+    // Cross-cancelling keeps intermediates as small as the result.
     EXPECT_EQ(Rational(std::numeric_limits<std::int64_t>::max(), 3) * Rational(3, std::numeric_limits<std::int64_t>::max()),
               Rational(1));
 }
@@ -92,10 +98,28 @@ TEST(Exact, DivisionRationalizes) {
     EXPECT_THROW(Exact(1) / Exact(0), MathError);
 }
 
-TEST(Exact, HugeRadicandsAreOutOfRangeNotSlow) {
-    EXPECT_THROW(root(9223372036854775783LL), OverflowError); // a prime near 2^63
-    EXPECT_THROW(root(3000000019LL) * root(3000000037LL), OverflowError);
-    EXPECT_EQ(root(999999999989LL).terms().size(), 1U); // a prime just under the bound
+// Radicands of any size: square-free by trial division below 10^18, kept whole above it
+// unless they are perfect squares; never refused.
+TEST(Exact, LargeRadicandsAreKeptNotRefused) {
+    const Exact prime = root(9223372036854775783LL); // a prime near 2^63
+    ASSERT_EQ(prime.terms().size(), 1U);
+    EXPECT_EQ(prime.terms()[0].radicand, 9223372036854775783LL);
+    const Exact product = root(3000000019LL) * root(3000000037LL);
+    ASSERT_EQ(product.terms().size(), 1U);
+    EXPECT_EQ(product.terms()[0].radicand.to_string(), "9000000168000000703");
+    EXPECT_EQ(product * product, Exact(Rational(Integer(3000000019LL) * Integer(3000000037LL))));
+    // A perfect square far beyond the bound is still found: (10^12 + 39)².
+    const Integer p = Integer::power_of_ten(12) + Integer(39);
+    EXPECT_EQ(Exact::sqrt_of(p * p), Exact(Rational(p)));
+    EXPECT_EQ(Exact::sqrt_of(p * p * Integer(12)), Exact::sqrt_of(3, Rational(p * Integer(2))));
+    // Two unfactored radicands that share a large factor: the sign and the division stay exact.
+    const Integer q = Integer::power_of_ten(12) + Integer(61);
+    const Exact x = Exact::sqrt_of(p * q) - Exact::sqrt_of(p) * Exact::sqrt_of(q);
+    EXPECT_TRUE(x.is_zero());
+    const Exact y = Exact::sqrt_of(p * q) + Exact::sqrt_of(q * Integer(2)) - Exact(Rational(q));
+    EXPECT_EQ(y.sign(), (std::sqrt(p.to_long_double() * q.to_long_double()) + std::sqrt(2 * q.to_long_double()) -
+                         q.to_long_double()) > 0 ? 1 : -1);
+    EXPECT_EQ((Exact(1) / y) * y, Exact(1));
 }
 
 TEST(Exact, SignIsExact) {

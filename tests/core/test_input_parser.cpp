@@ -213,15 +213,32 @@ TEST(ParseNumber, RootErrorsPointAtTheRoot) {
     EXPECT_TRUE(number_error("\\sqrt{\\sqrt{2}}", "nested roots are not supported", 0));
 }
 
-TEST(ParseNumber, TooLargeNumbersAreReportedNotWrapped) {
-    EXPECT_TRUE(number_error("99999999999999999999", "number too large", 0));
-    EXPECT_TRUE(number_error("1 + 99999999999999999999", "number too large", 4));
-    EXPECT_TRUE(number_error("9223372036854775808", "number too large", 0));
-    EXPECT_TRUE(number_error("0.0000000000000000001", "number too large", 0));
-    // Overflow while evaluating: at the operator.
-    EXPECT_TRUE(number_error("3037000500*3037000500", "number too large", 10));
-    EXPECT_TRUE(number_error("9223372036854775807 + 1", "number too large", 20));
-    EXPECT_TRUE(number_error("1/9223372036854775807 + 1/9223372036854775806", "number too large", 22));
+// What 64-bit arithmetic refused before the big integers: exact now, whatever the length.
+TEST(ParseNumber, LongNumbersAreExact) {
+    const auto big = [](std::string_view digits) { return Number(Integer::from_decimal(digits)); };
+    EXPECT_EQ(parse_number("99999999999999999999"), big("99999999999999999999"));
+    EXPECT_EQ(parse_number("1 + 99999999999999999999"), big("100000000000000000000"));
+    EXPECT_EQ(parse_number("9223372036854775808"), big("9223372036854775808"));
+    EXPECT_EQ(parse_number("0.0000000000000000001"), Number(Rational(1, Integer::power_of_ten(19))));
+    EXPECT_EQ(parse_number("3037000500*3037000500"), big("9223372037000250000"));
+    EXPECT_EQ(parse_number("9223372036854775807 + 1"), big("9223372036854775808"));
+    EXPECT_EQ(parse_number("1/9223372036854775807 + 1/9223372036854775806"),
+              Number(Rational(big("18446744073709551613").exact().rational().num(),
+                              big("85070591730234615838173535747377725442").exact().rational().num())));
+    // √2/2 to 38 decimals, read digit for digit.
+    const Number root_half = parse_number("0.70710678118654752440084436210484903928");
+    EXPECT_EQ(root_half, Number(Rational(Integer::from_decimal("70710678118654752440084436210484903928"),
+                                         Integer::power_of_ten(38))));
+}
+
+// Only sizes no homework has are refused, with the limit named, at the number or the operator.
+TEST(ParseNumber, AbsurdlyLongNumbersAreRefusedNamingTheLimit) {
+    const std::string too_long(10'001, '7');
+    EXPECT_TRUE(number_error(too_long, "number too large: more than 10000 digits", 0));
+    EXPECT_TRUE(number_error("1 + " + too_long, "number too large: more than 10000 digits", 4));
+    const std::string half = "1" + std::string(6'000, '0');
+    EXPECT_TRUE(number_error(half + "*" + half, "number too large: more than 10000 digits", half.size()));
+    EXPECT_NO_THROW(parse_number(std::string(10'000, '7')));
 }
 
 TEST(ParseNumber, DivisionByZeroPointsAtTheOperator) {
@@ -446,6 +463,6 @@ TEST(ParseAngle, Errors) {
     EXPECT_TRUE(angle_error("deg", "expected a number, found 'deg'", 0));
     EXPECT_TRUE(angle_error("sqrt(pi)", "sqrt of \u03C0 is not supported", 0));
     EXPECT_TRUE(angle_error("90/0", "division by zero", 2));
-    EXPECT_TRUE(angle_error("99999999999999999999 rad", "number too large", 0));
+    EXPECT_TRUE(angle_error(std::string(10'001, '9') + " rad", "number too large: more than 10000 digits", 0));
     EXPECT_TRUE(angle_error("i", "expected a number, found 'i'", 0));
 }

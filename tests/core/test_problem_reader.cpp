@@ -184,10 +184,10 @@ TEST(ProblemReader, MalformedOperandsNameTheOperand) {
         EXPECT_EQ(e.position(), 4U);
     }
     try {
-        read_problem(Kind::FromParts, {"99999999999999999999", "(1,2,3)"});
+        read_problem(Kind::FromParts, {std::string(10'001, '9'), "(1,2,3)"});
         FAIL() << "did not throw";
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "operand 1 (REAL): number too large for exact arithmetic");
+        EXPECT_STREQ(e.what(), "operand 1 (REAL): number too large: more than 10000 digits");
     }
     try {
         read_problem(Kind::Rodrigues, {"(1,2,3", "60"});

@@ -16,8 +16,8 @@
 namespace qtutor::testing {
 
 inline std::string rational_text(const Rational& r) {
-    std::string text = std::to_string(r.num());
-    if (r.den() != 1) text += "/" + std::to_string(r.den());
+    std::string text = r.num().to_string();
+    if (r.den() != 1) text += "/" + r.den().to_string();
     return text;
 }
 
@@ -32,7 +32,7 @@ inline std::string exact_text(const Exact& x) {
         if (t.radicand == 1) {
             body = rational_text(c);
         } else {
-            const std::string root = "sqrt(" + std::to_string(t.radicand) + ")";
+            const std::string root = "sqrt(" + t.radicand.to_string() + ")";
             body = c == Rational(1) ? root : rational_text(c) + "*" + root;
         }
         if (first) {

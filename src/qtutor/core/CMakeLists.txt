@@ -1,5 +1,6 @@
 # core: exact numbers, types, expression tree, solvers, input reading, generators,
-# checking and practice. Standard library only. One list per folder (doc/ARCHITECTURE.md).
+# checking and practice. The standard library only, and in one source file (math/integer.cpp)
+# Boost.Multiprecision's header-only big integers. One list per folder (doc/ARCHITECTURE.md).
 set(QTUTOR_CORE_BASE_SOURCES
   base/random.cpp
   base/utf8.cpp
@@ -8,6 +9,7 @@ set(QTUTOR_CORE_BASE_SOURCES
 set(QTUTOR_CORE_MATH_SOURCES
   math/angle.cpp
   math/exact.cpp
+  math/integer.cpp
   math/matrix3.cpp
   math/number.cpp
   math/quaternion.cpp
@@ -79,4 +81,4 @@ add_library(qtutor_core STATIC ${QTUTOR_CORE_BASE_SOURCES} ${QTUTOR_CORE_MATH_SO
             ${QTUTOR_CORE_CHECK_SOURCES} ${QTUTOR_CORE_PRACTICE_SOURCES})
 target_include_directories(qtutor_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_compile_features(qtutor_core PUBLIC cxx_std_20)
-target_link_libraries(qtutor_core PRIVATE qtutor_warnings)
+target_link_libraries(qtutor_core PRIVATE qtutor_warnings Boost::headers)

@@ -12,8 +12,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// A value left the range that exact arithmetic can hold (64-bit numerators,
-// denominators and radicands). Raised instead of wrapping around.
+// A value left the range that exact arithmetic holds (Integer's digit limit,
+// far beyond any homework), or an approximate value left the range where its
+// decimals can be trusted.
 class OverflowError : public Error {
 public:
     OverflowError() : Error("number too large for exact arithmetic") {}

@@ -55,11 +55,10 @@ bool close(double a, double b, double limit) {
     return std::fabs(a - b) <= limit * (1 + 1e-9) + slack;
 }
 
-// 10^n as an exact rational, for |n| ≤ 18 (else nothing: too large for int64).
+// 10^n as an exact rational, for |n| ≤ 1000 (else nothing: no answer has such figures).
 std::optional<Rational> power_of_ten(int n) {
-    if (n < -18 || n > 18) return std::nullopt;
-    std::int64_t p = 1;
-    for (int i = 0; i < (n < 0 ? -n : n); ++i) p *= 10;
+    if (n < -1000 || n > 1000) return std::nullopt;
+    const Integer p = Integer::power_of_ten(n < 0 ? -n : n);
     return n < 0 ? Rational(1, p) : Rational(p);
 }
 

@@ -46,14 +46,14 @@ void append_key(std::string& key, const Number& n) {
     for (const SurdTerm& term : n.exact().terms()) {
         if (!first) key += '+';
         first = false;
-        key += std::to_string(term.coefficient.num());
+        key += term.coefficient.num().to_string();
         if (!term.coefficient.is_integer()) {
             key += '/';
-            key += std::to_string(term.coefficient.den());
+            key += term.coefficient.den().to_string();
         }
         if (term.radicand != 1) {
             key += 'r';
-            key += std::to_string(term.radicand);
+            key += term.radicand.to_string();
         }
     }
 }

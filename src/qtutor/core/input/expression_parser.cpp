@@ -2,7 +2,6 @@
 
 #include <cctype>
 
-#include "qtutor/core/base/checked_int.hpp"
 
 namespace qtutor::detail {
 
@@ -284,14 +283,9 @@ Value ExpressionParser::literal() {
     Value v;
     // Decimals are exact: 1.15 = 115/100 = 23/20.
     guarded(t.begin, [&] {
-        std::int64_t numerator = 0;
-        std::int64_t denominator = 1;
-        for (const char c : whole) numerator = checked_add(checked_mul(numerator, 10), c - '0');
-        for (const char c : decimals) {
-            numerator = checked_add(checked_mul(numerator, 10), c - '0');
-            denominator = checked_mul(denominator, 10);
-        }
-        v.parts[0] = Rational(numerator, denominator);
+        std::string digits(whole);
+        digits += decimals;
+        v.parts[0] = Rational(Integer::from_decimal(digits), Integer::power_of_ten(static_cast<int>(decimals.size())));
     });
     v.terms[0] = 1;
     v.literals[0] = digits_of(text);

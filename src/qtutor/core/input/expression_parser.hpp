@@ -31,7 +31,6 @@ namespace qtutor::detail {
 // A unit after a whole chain scales the chain (√2/2 i is (√2/2)·i), while side-by-side
 // factors bind tighter than * and / (1/2√3 is 1/(2√3)), as textbooks write them.
 
-constexpr std::string_view too_large = "number too large for exact arithmetic";
 constexpr int max_depth = 200; // nested parentheses, roots and signs
 
 // What a (sub)expression may contain.
@@ -82,8 +81,8 @@ protected:
     void guarded(std::size_t position, F&& compute) const {
         try {
             compute();
-        } catch (const OverflowError&) {
-            fail(std::string(too_large), position);
+        } catch (const OverflowError& e) {
+            fail(e.what(), position);
         } catch (const MathError& e) {
             fail(e.what(), position);
         }

@@ -12,7 +12,7 @@ namespace qtutor {
 // square-free radicand s ≥ 1 (s = 1 is the rational part).
 struct SurdTerm {
     Rational coefficient;
-    std::int64_t radicand = 1;
+    Integer radicand = 1;
 
     friend bool operator==(const SurdTerm&, const SurdTerm&) = default;
 };
@@ -20,8 +20,9 @@ struct SurdTerm {
 // An exact real number Σ rᵢ·√sᵢ: rational rᵢ, distinct square-free sᵢ, kept
 // canonical (sorted by radicand, no zero terms), so equality is structural and
 // zero is the empty sum. Closed under + − × ÷; every operation is exact or
-// throws OverflowError (also for radicands above 10^12, which could not be
-// factored quickly); division by zero throws MathError.
+// throws OverflowError (beyond Integer's digit limit); division by zero throws
+// MathError. Radicands are made square-free by trial division up to a bound
+// (split_square_free); a large factor that survives it is kept as it is.
 class Exact {
 public:
     Exact() = default;
@@ -29,7 +30,8 @@ public:
     Exact(std::int64_t value) : Exact(Rational(value)) {} // NOLINT(google-explicit-constructor)
 
     // r·√n for any n ≥ 0; n is reduced (√8 = 2√2). Throws MathError for n < 0.
-    static Exact sqrt_of(std::int64_t n, Rational coefficient = 1);
+    static Exact sqrt_of(const Integer& n, Rational coefficient = 1);
+    static Exact sqrt_of(std::int64_t n, Rational coefficient = 1) { return sqrt_of(Integer(n), std::move(coefficient)); }
     // √r for a rational r ≥ 0, in the form (a/b)√s.
     static Exact sqrt_of(const Rational& r);
 
@@ -69,11 +71,15 @@ private:
     std::vector<SurdTerm> m_terms;
 };
 
-// n = k²·s with s square-free; returns {k, s}. Throws MathError for n < 0.
+// n = k²·s; returns {k, s}. Throws MathError for n < 0. s is square-free
+// whenever n < 10^18 (trial division to the cube root); above that, primes up to
+// trial_division_bound are divided out and the rest is kept whole unless it is
+// a perfect square (a square of a prime beyond the bound is then left inside s).
 struct SquareFreeSplit {
-    std::int64_t root;      // k
-    std::int64_t radicand;  // s
+    Integer root;      // k
+    Integer radicand;  // s
 };
-SquareFreeSplit split_square_free(std::int64_t n);
+SquareFreeSplit split_square_free(const Integer& n);
+inline constexpr std::int64_t trial_division_bound = 1'000'000;
 
 } // namespace qtutor

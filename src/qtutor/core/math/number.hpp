@@ -14,6 +14,7 @@ public:
     Number() = default;
     Number(Exact value) : m_exact(true), m_value(std::move(value)) {} // NOLINT(google-explicit-constructor)
     Number(Rational value) : Number(Exact(value)) {}                   // NOLINT(google-explicit-constructor)
+    Number(const Integer& value) : Number(Rational(value)) {}          // NOLINT(google-explicit-constructor)
     Number(std::int64_t value) : Number(Exact(value)) {}               // NOLINT(google-explicit-constructor)
     Number(int value) : Number(Exact(value)) {}                        // NOLINT(google-explicit-constructor)
 

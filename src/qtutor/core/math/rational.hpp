@@ -3,24 +3,29 @@
 #include <compare>
 #include <cstdint>
 
+#include "qtutor/core/math/integer.hpp"
+
 namespace qtutor {
 
-// An exact fraction num/den in lowest terms with den > 0. Every operation
-// either gives the exact result or throws OverflowError (never wraps);
+// An exact fraction num/den in lowest terms with den > 0, on Integers of any
+// size (up to Integer's digit limit, beyond which OverflowError is thrown);
 // division by zero throws MathError.
 class Rational {
 public:
-    constexpr Rational() = default;
-    Rational(std::int64_t value); // NOLINT(google-explicit-constructor): integers are rationals
-    Rational(std::int64_t numerator, std::int64_t denominator);
+    Rational() = default;
+    Rational(std::int64_t value) : m_num(value) {} // NOLINT(google-explicit-constructor): integers are rationals
+    Rational(int value) : m_num(value) {}          // NOLINT(google-explicit-constructor)
+    Rational(Integer value) : m_num(std::move(value)) {} // NOLINT(google-explicit-constructor)
+    Rational(Integer numerator, Integer denominator);
 
-    std::int64_t num() const { return m_num; }
-    std::int64_t den() const { return m_den; }
+    const Integer& num() const { return m_num; }
+    const Integer& den() const { return m_den; }
 
-    bool is_zero() const { return m_num == 0; }
-    bool is_integer() const { return m_den == 1; }
-    int sign() const { return (m_num > 0) - (m_num < 0); }
-    double to_double() const { return static_cast<double>(m_num) / static_cast<double>(m_den); }
+    bool is_zero() const { return m_num.is_zero(); }
+    bool is_integer() const { return m_den.is_one(); }
+    int sign() const { return m_num.sign(); }
+    double to_double() const { return static_cast<double>(to_long_double()); }
+    long double to_long_double() const { return ratio_to_long_double(m_num, m_den); }
 
     Rational operator-() const;
     Rational& operator+=(const Rational& other);
@@ -36,11 +41,11 @@ public:
     friend bool operator==(const Rational& a, const Rational& b) = default;
     friend std::strong_ordering operator<=>(const Rational& a, const Rational& b);
 
-    Rational abs() const { return m_num < 0 ? -*this : *this; }
+    Rational abs() const { return m_num.sign() < 0 ? -*this : *this; }
 
 private:
-    std::int64_t m_num = 0;
-    std::int64_t m_den = 1;
+    Integer m_num = 0;
+    Integer m_den = 1;
 };
 
 } // namespace qtutor

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "qtutor/core/base/checked_int.hpp"
 #include "qtutor/core/base/errors.hpp"
 
 namespace qtutor {
@@ -40,7 +39,9 @@ Exact cos_multiple_of_15(std::int64_t k) {
 std::optional<Exact> exact_cos(const Rational& degrees) {
     const Rational k = degrees / Rational(15);
     if (!k.is_integer()) return std::nullopt;
-    return cos_multiple_of_15(k.num());
+    // k mod 24 is all that matters; reduce before narrowing, k may be of any size.
+    const std::int64_t turn = *(k.num() % Integer(24)).to_int64();
+    return cos_multiple_of_15(turn);
 }
 
 std::optional<Exact> exact_sin(const Rational& degrees) { return exact_cos(Rational(90) - degrees); }
@@ -59,10 +60,10 @@ double reduced_radians(const Angle& angle) {
     double degrees = 0;
     if (angle.degrees.is_exact() && angle.degrees.exact().is_rational()) {
         const Rational& r = angle.degrees.exact().rational();
-        const Int128 turn = static_cast<Int128>(360) * r.den();
-        Int128 rest = static_cast<Int128>(r.num()) % turn;
-        if (rest < 0) rest += turn;
-        degrees = static_cast<double>(static_cast<long double>(rest) / static_cast<long double>(r.den()));
+        const Integer turn = Integer(360) * r.den();
+        Integer rest = r.num() % turn;
+        if (rest.sign() < 0) rest += turn;
+        degrees = static_cast<double>(ratio_to_long_double(rest, r.den()));
     } else {
         const double d = angle.degrees.to_double();
         if (!(std::fabs(d) <= max_approximate_degrees)) {

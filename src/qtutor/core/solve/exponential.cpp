@@ -27,7 +27,7 @@ Expr radians_of(const Angle& angle) {
         if (k.is_zero()) return ex::num(0);
         const Rational top = k.abs() * Rational(k.den());
         const Expr numerator = top == Rational(1) ? names::pi() : ex::product({ex::num(top), names::pi()});
-        const Expr value = k.den() == 1 ? numerator : ex::frac(numerator, ex::num(k.den()));
+        const Expr value = k.is_integer() ? numerator : ex::frac(numerator, ex::num(k.den()));
         return k.sign() < 0 ? ex::neg(value) : value;
     }
     return ex::num(Number::approximate(angle.radians()));

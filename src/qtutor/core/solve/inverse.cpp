@@ -1,6 +1,5 @@
 #include "qtutor/core/solve/inverse.hpp"
 
-#include "qtutor/core/base/checked_int.hpp"
 #include "qtutor/core/solve/answer.hpp"
 #include "qtutor/core/solve/conjugate.hpp"
 #include "qtutor/core/solve/literals.hpp"
@@ -15,17 +14,17 @@ namespace {
 // the components are not all integers or every fraction is already reduced.
 Expr unreduced_quotients(const Quaternion& conj, const Number& n) {
     if (!is_integer(n)) return {};
-    const std::int64_t divisor = n.exact().rational().num();
+    const Integer divisor = n.exact().rational().num();
     std::vector<Expr> items;
     bool reducible = false;
     for (const auto& c : conj.components()) {
         if (!is_integer(c)) return {};
-        const std::int64_t numerator = c.is_zero() ? 0 : c.exact().rational().num();
-        if (numerator == 0) {
+        const Integer numerator = c.is_zero() ? Integer(0) : c.exact().rational().num();
+        if (numerator.is_zero()) {
             items.push_back(ex::num(0));
             continue;
         }
-        if (gcd64(numerator, divisor) > 1) reducible = true;
+        if (!gcd(numerator, divisor).is_one()) reducible = true;
         items.push_back(ex::frac(ex::num(numerator), ex::num(divisor)));
     }
     if (!reducible) return {};

@@ -58,10 +58,10 @@ private:
 
     std::string breaking(bool top) const { return top && m_options.latex_breaks ? " \\allowbreak " : " "; }
 
-    static std::string surd(std::int64_t coefficient, std::int64_t radicand) {
-        if (radicand == 1) return std::to_string(coefficient);
-        if (coefficient == 1) return "\\sqrt{" + std::to_string(radicand) + "}";
-        return std::to_string(coefficient) + "\\sqrt{" + std::to_string(radicand) + "}";
+    static std::string surd(const Integer& coefficient, const Integer& radicand) {
+        if (radicand == 1) return coefficient.to_string();
+        if (coefficient == 1) return "\\sqrt{" + radicand.to_string() + "}";
+        return coefficient.to_string() + "\\sqrt{" + radicand.to_string() + "}";
     }
 
     Piece number(const Number& n, NumberForm form) const {
@@ -80,7 +80,7 @@ private:
             return piece;
         }
         if (layout.denominator_radicand > 1) {
-            piece.text = sign + "\\frac{" + std::to_string(layout.numerator[0].coefficient) + "}{" +
+            piece.text = sign + "\\frac{" + layout.numerator[0].coefficient.to_string() + "}{" +
                          surd(layout.denominator, layout.denominator_radicand) + "}";
             piece.form = Form::Slash;
             return piece;
@@ -92,7 +92,7 @@ private:
             top += surd(term.coefficient, term.radicand);
         }
         if (layout.denominator > 1) {
-            piece.text = sign + "\\frac{" + top + "}{" + std::to_string(layout.denominator) + "}";
+            piece.text = sign + "\\frac{" + top + "}{" + layout.denominator.to_string() + "}";
             piece.form = Form::Slash;
         } else {
             piece.text = sign + top;

@@ -95,16 +95,16 @@ private:
         return out;
     }
 
-    std::string root_of(std::int64_t radicand) const {
-        if (m_tokens.unicode) return std::string(m_tokens.root) + std::to_string(radicand);
-        return std::string(m_tokens.root) + "(" + std::to_string(radicand) + ")";
+    std::string root_of(const Integer& radicand) const {
+        if (m_tokens.unicode) return std::string(m_tokens.root) + radicand.to_string();
+        return std::string(m_tokens.root) + "(" + radicand.to_string() + ")";
     }
 
     // c√s with c = 1 written as √s alone.
-    std::string surd(std::int64_t coefficient, std::int64_t radicand) const {
-        if (radicand == 1) return std::to_string(coefficient);
+    std::string surd(const Integer& coefficient, const Integer& radicand) const {
+        if (radicand == 1) return coefficient.to_string();
         if (coefficient == 1) return root_of(radicand);
-        return std::to_string(coefficient) + std::string(m_tokens.times_root) + root_of(radicand);
+        return coefficient.to_string() + std::string(m_tokens.times_root) + root_of(radicand);
     }
 
     Piece number(const Number& n, NumberForm form) {
@@ -124,7 +124,7 @@ private:
         }
         if (layout.denominator_radicand > 1) {
             const std::string below = surd(layout.denominator, layout.denominator_radicand);
-            piece.text = sign + std::to_string(layout.numerator[0].coefficient) + "/" +
+            piece.text = sign + layout.numerator[0].coefficient.to_string() + "/" +
                          (layout.denominator == 1 ? below : in_parens(below));
             piece.form = Form::Slash;
             return piece;
@@ -136,7 +136,7 @@ private:
             top += surd(term.coefficient, term.radicand);
         }
         if (layout.denominator > 1) {
-            piece.text = sign + (layout.numerator.size() > 1 ? in_parens(top) : top) + "/" + std::to_string(layout.denominator);
+            piece.text = sign + (layout.numerator.size() > 1 ? in_parens(top) : top) + "/" + layout.denominator.to_string();
             piece.form = Form::Slash;
         } else {
             piece.text = sign + top;

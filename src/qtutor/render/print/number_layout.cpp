@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 
-#include "qtutor/core/base/checked_int.hpp"
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/math/rational.hpp"
 
@@ -16,7 +15,7 @@ namespace qtutor::detail {
 
 namespace {
 
-std::int64_t lcm64(std::int64_t a, std::int64_t b) { return checked_mul(a / gcd64(a, b), b); }
+Integer lcm(const Integer& a, const Integer& b) { return a / gcd(a, b) * b; }
 
 // Digits of an approximate value; a value that rounds to zero loses its sign.
 NumberLayout decimal_layout(double value, int places) {
@@ -29,23 +28,18 @@ NumberLayout decimal_layout(double value, int places) {
 
 // 45/2 → "22.5": a rational whose denominator has no prime but 2 and 5, else nothing.
 std::optional<std::string> terminating_decimal(const Rational& r) {
-    std::int64_t den = r.den();
+    Integer den = r.den();
     int twos = 0;
     int fives = 0;
-    while (den % 2 == 0) { den /= 2; ++twos; }
-    while (den % 5 == 0) { den /= 5; ++fives; }
-    if (den != 1) return std::nullopt;
+    while ((den % 2).is_zero()) { den /= 2; ++twos; }
+    while ((den % 5).is_zero()) { den /= 5; ++fives; }
+    if (!den.is_one()) return std::nullopt;
     const int places = std::max(twos, fives);
-    try {
-        std::int64_t scale = 1;
-        for (int i = 0; i < places; ++i) scale = checked_mul(scale, 10);
-        const std::int64_t scaled = checked_mul(checked_abs(r.num()), scale / r.den());
-        std::string digits = fmt::format("{:0{}}", scaled, places + 1);
-        digits.insert(digits.size() - static_cast<std::size_t>(places), ".");
-        return digits;
-    } catch (const OverflowError&) {
-        return std::nullopt;
-    }
+    const Integer scaled = r.num().abs() * (Integer::power_of_ten(places) / r.den());
+    std::string digits = scaled.to_string();
+    if (digits.size() < static_cast<std::size_t>(places) + 1) digits.insert(0, static_cast<std::size_t>(places) + 1 - digits.size(), '0');
+    digits.insert(digits.size() - static_cast<std::size_t>(places), ".");
+    return digits;
 }
 
 } // namespace
@@ -54,10 +48,8 @@ std::optional<std::int64_t> exact_integer(const Number& n) {
     if (!n.is_exact()) return std::nullopt;
     const auto& terms = n.exact().terms();
     if (terms.empty()) return 0;
-    if (terms.size() != 1 || terms[0].radicand != 1 || !terms[0].coefficient.is_integer()) return std::nullopt;
-    const std::int64_t value = terms[0].coefficient.num();
-    if (value == std::numeric_limits<std::int64_t>::min()) return std::nullopt; // layout_number reports its overflow
-    return value;
+    if (terms.size() != 1 || !terms[0].radicand.is_one() || !terms[0].coefficient.is_integer()) return std::nullopt;
+    return terms[0].coefficient.num().to_int64();
 }
 
 NumberLayout layout_number(const Number& n, NumberForm form, const PrintOptions& options, bool in_degrees) {
@@ -82,7 +74,7 @@ NumberLayout layout_number(const Number& n, NumberForm form, const PrintOptions&
         // (p/q)√s = (p·s/q)/√s: the chapter's form after dividing by a root.
         const Rational above = terms[0].coefficient * Rational(terms[0].radicand);
         layout.negative = above.sign() < 0;
-        layout.numerator.push_back({false, checked_abs(above.num()), 1});
+        layout.numerator.push_back({false, above.num().abs(), 1});
         layout.denominator = above.den();
         layout.denominator_radicand = terms[0].radicand;
         return layout;
@@ -91,30 +83,30 @@ NumberLayout layout_number(const Number& n, NumberForm form, const PrintOptions&
     // Canonical order is by ascending radicand; the chapter writes the rational
     // part first, then the roots by descending radicand: (2 + √3)/4, (√6 + √2)/4.
     std::vector<SurdTerm> ordered(terms.begin(), terms.end());
-    const auto roots_begin = ordered.begin() + (ordered.front().radicand == 1 ? 1 : 0);
+    const auto roots_begin = ordered.begin() + (ordered.front().radicand.is_one() ? 1 : 0);
     std::reverse(roots_begin, ordered.end());
 
-    std::int64_t denominator = 1;
-    for (const auto& term : ordered) denominator = lcm64(denominator, term.coefficient.den());
-    std::vector<std::int64_t> numerators;
-    for (const auto& term : ordered) numerators.push_back(checked_mul(term.coefficient.num(), denominator / term.coefficient.den()));
+    Integer denominator = 1;
+    for (const auto& term : ordered) denominator = lcm(denominator, term.coefficient.den());
+    std::vector<Integer> numerators;
+    for (const auto& term : ordered) numerators.push_back(term.coefficient.num() * (denominator / term.coefficient.den()));
 
-    const bool all_negative = std::all_of(numerators.begin(), numerators.end(), [](std::int64_t v) { return v < 0; });
+    const bool all_negative = std::all_of(numerators.begin(), numerators.end(), [](const Integer& v) { return v.sign() < 0; });
     if (all_negative) {
         layout.negative = true;
-        for (auto& v : numerators) v = checked_neg(v);
-    } else if (numerators.front() < 0) {
+        for (auto& v : numerators) v = -v;
+    } else if (numerators.front().sign() < 0) {
         // Lead with a positive term: (√2 − √6)/4 rather than (−√6 + √2)/4.
-        const auto positive = std::find_if(numerators.begin(), numerators.end(), [](std::int64_t v) { return v > 0; });
+        const auto positive = std::find_if(numerators.begin(), numerators.end(), [](const Integer& v) { return v.sign() > 0; });
         const auto index = positive - numerators.begin();
         std::rotate(numerators.begin(), positive, positive + 1);
         std::rotate(ordered.begin(), ordered.begin() + index, ordered.begin() + index + 1);
     }
 
     // Without a denominator to hold them together, −2 − √3 keeps a minus on every term.
-    const bool minus_each = all_negative && denominator == 1;
+    const bool minus_each = all_negative && denominator.is_one();
     for (std::size_t i = 0; i < ordered.size(); ++i) {
-        layout.numerator.push_back({numerators[i] < 0 || (minus_each && i > 0), checked_abs(numerators[i]), ordered[i].radicand});
+        layout.numerator.push_back({numerators[i].sign() < 0 || (minus_each && i > 0), numerators[i].abs(), ordered[i].radicand});
     }
     layout.denominator = denominator;
     return layout;

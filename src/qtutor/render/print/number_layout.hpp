@@ -14,8 +14,8 @@ namespace qtutor::detail {
 // One term c·√s of a laid-out numerator: c ≥ 0 and s = 1 for the rational part.
 struct LaidOutTerm {
     bool minus = false; // joined with " − " instead of " + " (never the first term)
-    std::int64_t coefficient = 0;
-    std::int64_t radicand = 1;
+    Integer coefficient = 0;
+    Integer radicand = 1;
 };
 
 // How a number is written, whatever the syntax: a leading minus, then either
@@ -25,18 +25,17 @@ struct NumberLayout {
     bool negative = false;
     std::string decimal;                   // non-empty: written as these digits ("65.91", "22.5")
     std::vector<LaidOutTerm> numerator;    // in the chapter's order: rational part, then descending roots
-    std::int64_t denominator = 1;
-    std::int64_t denominator_radicand = 1; // > 1: the root stays below, 1/√7 and 2/(3√6)
+    Integer denominator = 1;
+    Integer denominator_radicand = 1; // > 1: the root stays below, 1/√7 and 2/(3√6)
 };
 
 // The textbook layout of n: reduced fractions with the sign in front, roots by
 // descending radicand after the rational part, a positive term first where one
 // exists. Approximate values get options.decimals places (degree_decimals when
 // in_degrees, where exact terminating fractions print as decimals too: 22.5).
-// Throws OverflowError when a common denominator does not fit 64 bits.
 NumberLayout layout_number(const Number& n, NumberForm form, const PrintOptions& options, bool in_degrees);
 
-// n's value when it is an exact integer other than the most negative int64 (the
+// n's value when it is an exact integer that fits 64 bits (the
 // printers' fast path: most numbers in the steps are small integers, and they
 // print the same in every form); otherwise nothing.
 std::optional<std::int64_t> exact_integer(const Number& n);

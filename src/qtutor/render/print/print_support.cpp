@@ -132,7 +132,7 @@ std::optional<std::int64_t> integer_exponent(const Expr& e) {
     if (e->kind != ExprKind::Number || !e->number.is_exact() || !e->number.exact().is_rational()) return std::nullopt;
     const Rational r = e->number.exact().rational();
     if (!r.is_integer()) return std::nullopt;
-    return r.num();
+    return r.num().to_int64();
 }
 
 bool is_prose(const ExprNode& product) {
