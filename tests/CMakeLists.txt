@@ -123,13 +123,20 @@ gtest_discover_tests(test_html_browser DISCOVERY_TIMEOUT 60)
 
 # moodle.xml as Moodle's import reads it, parsed with pugixml (a test-only
 # dependency): the writer's questions against fresh solves and the checker, and
-# `qtutor sheet --formats moodle` on the real binary (xmllint when installed).
+# `qtutor sheet --formats moodle` on the real binary (xmllint when installed);
+# and through the port of Moodle's xmlize (libxml2's push parser, as PHP's
+# ext/xml) and of its cloze reader (Moodle's regular expressions in PCRE2, as
+# PHP's preg_match): support/moodle_import.
 find_package(pugixml REQUIRED)
-add_executable(test_moodle render/test_moodle_xml.cpp cli/test_sheet_moodle.cpp support/run_process.cpp
-                           support/scratch_folder.cpp)
+find_package(LibXml2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PCRE2 REQUIRED IMPORTED_TARGET libpcre2-8)
+add_executable(test_moodle render/test_moodle_xml.cpp render/test_moodle_import.cpp cli/test_sheet_moodle.cpp
+                           support/moodle_import.cpp support/run_process.cpp support/scratch_folder.cpp)
 target_include_directories(test_moodle PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(test_moodle PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\"")
-target_link_libraries(test_moodle PRIVATE qtutor_render pugixml::pugixml GTest::gtest_main qtutor_warnings)
+target_link_libraries(test_moodle PRIVATE qtutor_render pugixml::pugixml LibXml2::LibXml2 PkgConfig::PCRE2
+                                          GTest::gtest_main qtutor_warnings)
 add_dependencies(test_moodle qtutor)
 gtest_discover_tests(test_moodle DISCOVERY_TIMEOUT 60)
 
@@ -145,3 +152,4 @@ target_compile_definitions(test_pictures PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:
 target_link_libraries(test_pictures PRIVATE qtutor_render pugixml::pugixml Eigen3::Eigen GTest::gtest_main qtutor_warnings)
 add_dependencies(test_pictures qtutor)
 gtest_discover_tests(test_pictures DISCOVERY_TIMEOUT 60)
+

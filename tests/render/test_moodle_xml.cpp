@@ -19,23 +19,18 @@
 #include "qtutor/core/solve/solve.hpp"
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/render/sheet/moodle_xml.hpp"
+#include "render/moodle_fixtures.hpp"
 #include "render/sheet_fixtures.hpp"
 
 namespace qtutor {
 namespace {
 
+using testing::expected_tolerance;
 using testing::make_variant;
 using testing::sample_header;
+using testing::write_moodle_bank;
 
 const std::string hostile = "</text>]]><x>&";
-
-std::string write_bank(const SheetHeader& header, const std::vector<SheetVariant>& variants) {
-    std::ostringstream out;
-    MoodleXmlWriter writer(out, header);
-    for (const auto& v : variants) writer.add(v);
-    writer.finish();
-    return out.str();
-}
 
 std::vector<SheetVariant> class_variants(Difficulty difficulty = Difficulty::Medium, int count = 2) {
     return {make_variant(difficulty, 11, count, Student{"s01", "Ana García"}),
@@ -70,25 +65,6 @@ bool in_cdata(const pugi::xml_node& parent) {
     return true;
 }
 
-// The rule the tolerance must follow, worked out here rather than taken from
-// the code under test: half a unit of the 3rd significant figure; for an
-// approximate answer at least the key's absolute tolerance; 0 for an exact zero.
-double expected_tolerance(const Number& e, const Solution& s) {
-    bool approximate = false;
-    for (const auto& v : s.answer.values) approximate = approximate || !v.is_exact();
-    double rule = 0;
-    const double x = std::fabs(e.to_double());
-    if (x != 0) {
-        int leading = static_cast<int>(std::floor(std::log10(x)));
-        // log10 of a double near a power of ten may be off by one.
-        if (std::pow(10.0, leading) > x * (1 + 1e-12)) --leading;
-        if (std::pow(10.0, leading + 1) <= x * (1 - 1e-12)) ++leading;
-        rule = 0.5 * std::pow(10.0, leading - 2);
-    }
-    if (approximate) rule = std::max(rule, s.answer.shape == AnswerShape::Angle ? 0.05 : 0.001);
-    return rule;
-}
-
 bool same(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max({1.0, std::fabs(a), std::fabs(b)}); }
 
 struct Gap {
@@ -97,9 +73,11 @@ struct Gap {
     double tolerance = 0;
 };
 
-// Every {w:NUMERICAL:=value:tolerance} of a cloze text, in order.
+// Every {w:NUMERICAL:=value:tolerance~%0%filler:0} of a cloze text, in order
+// (the filler is checked in test_moodle_import.cpp).
 std::vector<Gap> gaps_of(const std::string& text) {
-    static const std::regex gap(R"(\{([0-9]*):NUMERICAL:=(-?[0-9]+(?:\.[0-9]+)?):([0-9]+(?:\.[0-9]+)?)\})");
+    static const std::regex gap(
+        R"(\{([0-9]*):NUMERICAL:=(-?[0-9]+(?:\.[0-9]+)?):([0-9]+(?:\.[0-9]+)?)~%0%-9\.9999999999999E\+99:0\})");
     std::vector<Gap> out;
     for (auto it = std::sregex_iterator(text.begin(), text.end(), gap); it != std::sregex_iterator(); ++it) {
         out.push_back({std::stoi((*it)[1].str()), std::stod((*it)[2].str()), std::stod((*it)[3].str())});
@@ -133,6 +111,15 @@ CheckPolicy key_policy(const Solution& s) {
     return policy;
 }
 
+// Whether a rotation question asks for −q: q's first nonzero component is negative.
+bool expected_sign_flip(const Solution& s) {
+    if (!(s.answer.shape == AnswerShape::Quaternion && default_check_policy(s.problem.kind).accept_negated)) return false;
+    for (const auto& c : s.answer.values) {
+        if (c.sign() != 0) return c.sign() < 0;
+    }
+    return false;
+}
+
 // The non-category questions in document order.
 std::vector<pugi::xml_node> questions(const pugi::xml_document& doc) {
     std::vector<pugi::xml_node> out;
@@ -144,7 +131,7 @@ std::vector<pugi::xml_node> questions(const pugi::xml_document& doc) {
 
 TEST(MoodleXml, IsWellFormedWithTheElementsEachQuestionTypeNeeds) {
     const auto variants = class_variants();
-    const auto parsed = parse(write_bank(sample_header(), variants));
+    const auto parsed = parse(write_moodle_bank(sample_header(), variants));
     ASSERT_TRUE(parsed->result) << parsed->result.description() << " at " << parsed->result.offset;
     const auto quiz = parsed->doc.child("quiz");
     ASSERT_TRUE(quiz);
@@ -200,7 +187,7 @@ TEST(MoodleXml, IsWellFormedWithTheElementsEachQuestionTypeNeeds) {
 TEST(MoodleXml, PutsEachQuestionIntoTheCategoryOfItsSection) {
     const auto variants = class_variants();
     const SheetHeader header = sample_header();
-    const auto parsed = parse(write_bank(header, variants));
+    const auto parsed = parse(write_moodle_bank(header, variants));
     ASSERT_TRUE(parsed->result);
     std::vector<const SolvedExercise*> items;
     for (const auto& v : variants) {
@@ -228,7 +215,7 @@ TEST(MoodleXml, PutsEachQuestionIntoTheCategoryOfItsSection) {
 TEST(MoodleXml, NumericalAnswersAndClozeGapsHoldTheSolvedValuesWithTheCheckersTolerance) {
     for (const Difficulty difficulty : {Difficulty::Easy, Difficulty::Medium, Difficulty::Hard}) {
         const auto variants = class_variants(difficulty, 2);
-        const auto parsed = parse(write_bank(sample_header(), variants));
+        const auto parsed = parse(write_moodle_bank(sample_header(), variants));
         ASSERT_TRUE(parsed->result);
         const auto qs = questions(parsed->doc);
         std::size_t i = 0;
@@ -239,7 +226,12 @@ TEST(MoodleXml, NumericalAnswersAndClozeGapsHoldTheSolvedValuesWithTheCheckersTo
                 ASSERT_LT(i, qs.size());
                 const auto& q = qs[i++];
                 const Solution solution = solve(item.exercise.problem); // afresh, not the writer's copy
-                const auto& expected = solution.answer.values;
+                // Rotation questions ask for the sign w ≥ 0 (test_moodle_import.cpp checks the rule).
+                const bool stated_sign = expected_sign_flip(solution);
+                std::vector<Number> expected = solution.answer.values;
+                if (stated_sign) {
+                    for (auto& x : expected) x = -x;
+                }
                 const std::string name = text_of(q.child("name"));
                 std::vector<double> values;
                 std::vector<double> tolerances;
@@ -264,7 +256,7 @@ TEST(MoodleXml, NumericalAnswersAndClozeGapsHoldTheSolvedValuesWithTheCheckersTo
                 }
                 for (std::size_t k = 0; k < expected.size(); ++k) {
                     const double e = expected[k].to_double();
-                    EXPECT_TRUE(same(tolerances[k], expected_tolerance(expected[k], solution)))
+                    EXPECT_TRUE(same(tolerances[k], expected_tolerance(expected[k].to_double(), solution)))
                         << name << " component " << k << ": " << tolerances[k];
                     // The decimal written is the value, to far better than the tolerance.
                     EXPECT_NEAR(values[k], e, 1e-9 * std::max(1.0, std::fabs(e))) << name;
@@ -298,7 +290,7 @@ TEST(MoodleXml, NumericalAnswersAndClozeGapsHoldTheSolvedValuesWithTheCheckersTo
 
 TEST(MoodleXml, MistakeAnswersScoreZeroAndAreWrongForTheChecker) {
     const auto variants = class_variants(Difficulty::Medium, 3);
-    const auto parsed = parse(write_bank(sample_header(), variants));
+    const auto parsed = parse(write_moodle_bank(sample_header(), variants));
     ASSERT_TRUE(parsed->result);
     const auto qs = questions(parsed->doc);
     std::size_t i = 0;
@@ -324,14 +316,14 @@ TEST(MoodleXml, MistakeAnswersScoreZeroAndAreWrongForTheChecker) {
     EXPECT_GT(mistakes, 0u);
 }
 
-TEST(MoodleXml, RotationQuestionsSayWhichSignOfQIsExpected) {
+TEST(MoodleXml, RotationQuestionsSayWhichSignOfQIsAsked) {
     const auto variant = make_variant(Difficulty::Medium, 5, 2, std::nullopt, {"rotation"});
-    const auto parsed = parse(write_bank(sample_header(), {variant}));
+    const auto parsed = parse(write_moodle_bank(sample_header(), {variant}));
     ASSERT_TRUE(parsed->result);
     const auto qs = questions(parsed->doc);
     ASSERT_FALSE(qs.empty());
     for (const auto& q : qs) {
-        EXPECT_NE(text_of(q.child("questiontext")).find("not its negative"), std::string::npos);
+        EXPECT_NE(text_of(q.child("questiontext")).find("give the one with \\(w \\ge 0\\)"), std::string::npos);
     }
 }
 
@@ -340,7 +332,7 @@ TEST(MoodleXml, HostileTitlesAndNamesSurvive) {
     header.title = "Homework " + hostile + " 1/2";
     const auto variant = make_variant(Difficulty::Easy, 3, 1, Student{"id" + hostile, hostile + "\xff\x01 Zoë"},
                                       {"norm", "product"});
-    const std::string xml = write_bank(header, {variant});
+    const std::string xml = write_moodle_bank(header, {variant});
     const auto parsed = parse(xml);
     ASSERT_TRUE(parsed->result) << parsed->result.description();
     const auto qs = questions(parsed->doc);
@@ -390,11 +382,11 @@ TEST(MoodleXml, TextIsMadeValidForXml) {
 
 TEST(MoodleXml, SameInputsGiveTheSameBytes) {
     const auto variants = class_variants();
-    EXPECT_EQ(write_bank(sample_header(), variants), write_bank(sample_header(), variants));
+    EXPECT_EQ(write_moodle_bank(sample_header(), variants), write_moodle_bank(sample_header(), variants));
 }
 
 TEST(MoodleXml, AnEmptyBankIsAWholeDocument) {
-    const auto parsed = parse(write_bank(sample_header(), {}));
+    const auto parsed = parse(write_moodle_bank(sample_header(), {}));
     ASSERT_TRUE(parsed->result);
     EXPECT_TRUE(parsed->doc.child("quiz"));
     std::ostringstream out;

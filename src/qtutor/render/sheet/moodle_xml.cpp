@@ -136,11 +136,27 @@ private:
     std::string m_out;
 };
 
-// One cloze gap: {weight:NUMERICAL:=value:tolerance}. Numbers only: nothing
-// in them needs Moodle's escapes of } # ~ / " \.
+// The 0% alternative of every cloze gap that makes every box the same width.
+// Moodle sizes a gap's box to the longest of its answers as stored
+// (question/type/multianswer/renderer.php, qtype_multianswer_textfield_renderer),
+// and stores a numerical answer as PHP's string of the float it parsed
+// (precision 14): at most 20 characters, "-1.2345678901234E+18". This one is 20
+// characters as written and as stored, so it is always the longest and the box
+// says nothing about the answer. −10¹⁰⁰ is no answer of the chapter, and gap()
+// keeps every right answer's interval far from it.
+constexpr const char* gap_width_filler = "-9.9999999999999E+99";
+constexpr double gap_value_limit = 1e90;
+
+// One cloze gap: {weight:NUMERICAL:=value:tolerance~%0%filler:0}, the right
+// answer first (Moodle grades by the first answer whose interval holds the
+// response). Numbers only: nothing in them needs Moodle's escapes of } # ~ / " \.
 std::string gap(int weight, const Number& value, const CheckPolicy& policy) {
-    return fmt::format("{{{}:NUMERICAL:={}:{}}}", weight, moodle_number(value.to_double()),
-                       moodle_number(decimal_tolerance(value, policy)));
+    const double tolerance = decimal_tolerance(value, policy);
+    if (!(std::fabs(value.to_double()) + tolerance < gap_value_limit)) {
+        throw std::logic_error("cloze gap: a value too large for Moodle's fixed-width boxes");
+    }
+    return fmt::format("{{{}:NUMERICAL:={}:{}~%0%{}:0}}", weight, moodle_number(value.to_double()),
+                       moodle_number(tolerance), gap_width_filler);
 }
 
 // The left side of "name = value" (a Chain), or nothing.
@@ -155,10 +171,27 @@ std::string label(const Expr& name, const MoodleHtml& html) {
     return tex_html(html.latex(name) + " =") + " ";
 }
 
+// A rotation's quaternion in the sign its question asks for: w ≥ 0, and when
+// w = 0 the first nonzero component positive. It is q or −q, both of which
+// `qtutor check` accepts for these kinds (accept_negated), so the two agree;
+// a gap cannot accept either sign, as each gap is graded alone.
+std::vector<Number> in_stated_sign(const std::vector<Number>& q) {
+    const auto first = std::find_if(q.begin(), q.end(), [](const Number& c) { return c.sign() != 0; });
+    if (first == q.end() || first->sign() > 0) return q;
+    std::vector<Number> negated;
+    for (const auto& c : q) negated.push_back(-c);
+    return negated;
+}
+
+// Whether a question asks for the quaternion in_stated_sign.
+bool asks_stated_sign(const CheckPolicy& policy, AnswerShape shape) {
+    return policy.accept_negated && shape == AnswerShape::Quaternion;
+}
+
 // The answer line of a cloze question: the answer's names and brackets as the
 // chapter writes them, a gap for each component.
 std::string cloze_answer(const Answer& answer, const CheckPolicy& policy, const MoodleHtml& html) {
-    const auto& v = answer.values;
+    const std::vector<Number> v = asks_stated_sign(policy, answer.shape) ? in_stated_sign(answer.values) : answer.values;
     auto g = [&](std::size_t i, int weight = 1) { return gap(weight, v.at(i), policy); };
     switch (answer.shape) {
     case AnswerShape::Quaternion:
@@ -310,8 +343,10 @@ void MoodleXmlWriter::add(const SheetVariant& variant) {
             // Moodle puts the questions that follow into this category, making it when missing.
             const std::string info = "<p>" + user_html(m_header.title) + "</p>\n<p>Section " + html_text(spec.chapter) +
                                      ", " + html_text(spec.title) + ": " + MoodleHtml::rule(spec.rule.latex) + "</p>";
+            // Names and paths in CDATA: Moodle's xmlize drops a piece of text that is only
+            // white space, such as the space between two escaped characters.
             text += "  <question type=\"category\">\n    <category>\n      <text>" +
-                    html_text(moodle_category_path(m_header.title, spec)) + "</text>\n    </category>\n" +
+                    xml_cdata(moodle_category_path(m_header.title, spec)) + "</text>\n    </category>\n" +
                     html_field("info", info, "    ") + "  </question>\n";
             m_category = slug;
         }
@@ -330,14 +365,15 @@ void MoodleXmlWriter::add(const SheetVariant& variant) {
         if (shape == AnswerShape::Angle) question_text += "<p>Give the angle in degrees, as a decimal number.</p>\n";
         question_text += "<p>Answer with decimals of at least " + std::to_string(policy.significant_figures) +
                          " significant figures (write \\(\\frac{\\sqrt{2}}{2}\\) as 0.707).</p>\n";
-        if (policy.accept_negated && shape == AnswerShape::Quaternion) {
-            question_text += "<p>Give the quaternion the chapter's formula gives, not its negative: \\(-q\\) is the same "
-                             "rotation, but this question checks the components one by one.</p>\n";
+        if (asks_stated_sign(policy, shape)) {
+            question_text += "<p>\\(q\\) and \\(-q\\) are the same rotation, so give the one with \\(w \\ge 0\\) "
+                             "(when \\(w = 0\\), the one whose first nonzero component is positive): if yours has "
+                             "\\(w &lt; 0\\), negate all four components.</p>\n";
         }
         if (!numerical) question_text += cloze_answer(solution.answer, policy, html);
 
         text += fmt::format("  <question type=\"{}\">\n", numerical ? "numerical" : "cloze");
-        text += "    <name>\n      <text>" + html_text(name) + "</text>\n    </name>\n";
+        text += "    <name>\n      <text>" + xml_cdata(name) + "</text>\n    </name>\n";
         text += html_field("questiontext", question_text, "    ");
         text += html_field("generalfeedback", html.solution(solution), "    ");
         if (numerical) text += fmt::format("    <defaultgrade>{}</defaultgrade>\n", m_header.points_per_exercise);

@@ -18,7 +18,11 @@ namespace qtutor {
 // their feedback); a quaternion, vector, matrix or real and vector part a
 // "cloze" question with one NUMERICAL gap per component. Tolerances are
 // decimal_tolerance under answer_key_policy, so Moodle accepts what `qtutor
-// check` accepts for decimals. The worked solution is the general feedback.
+// check` accepts for decimals; every gap also has one 0% filler answer, so that
+// Moodle sizes every box alike, and a rotation's quaternion is asked, and held,
+// in the sign w ≥ 0 the question states (doc/SHEETS.md). Names and category
+// paths are in CDATA, which Moodle's xmlize keeps whole. The worked solution is
+// the general feedback.
 // Questions go into one category per section, below one for the sheet's title.
 // Same inputs, same bytes.
 class MoodleXmlWriter {
