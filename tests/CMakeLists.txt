@@ -153,3 +153,17 @@ target_link_libraries(test_pictures PRIVATE qtutor_render pugixml::pugixml Eigen
 add_dependencies(test_pictures qtutor)
 gtest_discover_tests(test_pictures DISCOVERY_TIMEOUT 60)
 
+# The JSON key of every level and sheet kind against schemas/answer-key.v1.schema.json
+# with two validators that share no code with valijson nor with each other:
+# python3-jsonschema and ajv-cli in strict mode. ajv comes from npm (test-time
+# only): the fixture runs `npm ci` into the build tree when node_modules is
+# missing or older than the committed lock file.
+set(QTUTOR_NPM_DIR "${CMAKE_CURRENT_BINARY_DIR}/schema-tools")
+configure_file(schema/package.json "${QTUTOR_NPM_DIR}/package.json" COPYONLY)
+configure_file(schema/package-lock.json "${QTUTOR_NPM_DIR}/package-lock.json" COPYONLY)
+add_test(NAME schema_tools_npm_ci COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/schema/npm_ci.sh" "${QTUTOR_NPM_DIR}")
+set_tests_properties(schema_tools_npm_ci PROPERTIES FIXTURES_SETUP schema_tools SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME schema_validators COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_keys.sh" "$<TARGET_FILE:qtutor>"
+                                        "${PROJECT_SOURCE_DIR}/schemas/answer-key.v1.schema.json" "${QTUTOR_NPM_DIR}"
+                                        "${PROJECT_SOURCE_DIR}/examples/roster.csv")
+set_tests_properties(schema_validators PROPERTIES FIXTURES_REQUIRED schema_tools SKIP_RETURN_CODE 77 TIMEOUT 300)
