@@ -123,13 +123,20 @@ gtest_discover_tests(test_html_browser DISCOVERY_TIMEOUT 60)
 
 # moodle.xml as Moodle's import reads it, parsed with pugixml (a test-only
 # dependency): the writer's questions against fresh solves and the checker, and
-# `qtutor sheet --formats moodle` on the real binary (xmllint when installed).
+# `qtutor sheet --formats moodle` on the real binary (xmllint when installed);
+# and through the port of Moodle's xmlize (libxml2's push parser, as PHP's
+# ext/xml) and of its cloze reader (Moodle's regular expressions in PCRE2, as
+# PHP's preg_match): support/moodle_import.
 find_package(pugixml REQUIRED)
-add_executable(test_moodle render/test_moodle_xml.cpp cli/test_sheet_moodle.cpp support/run_process.cpp
-                           support/scratch_folder.cpp)
+find_package(LibXml2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PCRE2 REQUIRED IMPORTED_TARGET libpcre2-8)
+add_executable(test_moodle render/test_moodle_xml.cpp render/test_moodle_import.cpp cli/test_sheet_moodle.cpp
+                           support/moodle_import.cpp support/run_process.cpp support/scratch_folder.cpp)
 target_include_directories(test_moodle PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(test_moodle PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\"")
-target_link_libraries(test_moodle PRIVATE qtutor_render pugixml::pugixml GTest::gtest_main qtutor_warnings)
+target_link_libraries(test_moodle PRIVATE qtutor_render pugixml::pugixml LibXml2::LibXml2 PkgConfig::PCRE2
+                                          GTest::gtest_main qtutor_warnings)
 add_dependencies(test_moodle qtutor)
 gtest_discover_tests(test_moodle DISCOVERY_TIMEOUT 60)
 
@@ -145,3 +152,18 @@ target_compile_definitions(test_pictures PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:
 target_link_libraries(test_pictures PRIVATE qtutor_render pugixml::pugixml Eigen3::Eigen GTest::gtest_main qtutor_warnings)
 add_dependencies(test_pictures qtutor)
 gtest_discover_tests(test_pictures DISCOVERY_TIMEOUT 60)
+
+# The JSON key of every level and sheet kind against schemas/answer-key.v1.schema.json
+# with two validators that share no code with valijson nor with each other:
+# python3-jsonschema and ajv-cli in strict mode. ajv comes from npm (test-time
+# only): the fixture runs `npm ci` into the build tree when node_modules is
+# missing or older than the committed lock file.
+set(QTUTOR_NPM_DIR "${CMAKE_CURRENT_BINARY_DIR}/schema-tools")
+configure_file(schema/package.json "${QTUTOR_NPM_DIR}/package.json" COPYONLY)
+configure_file(schema/package-lock.json "${QTUTOR_NPM_DIR}/package-lock.json" COPYONLY)
+add_test(NAME schema_tools_npm_ci COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/schema/npm_ci.sh" "${QTUTOR_NPM_DIR}")
+set_tests_properties(schema_tools_npm_ci PROPERTIES FIXTURES_SETUP schema_tools SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME schema_validators COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_keys.sh" "$<TARGET_FILE:qtutor>"
+                                        "${PROJECT_SOURCE_DIR}/schemas/answer-key.v1.schema.json" "${QTUTOR_NPM_DIR}"
+                                        "${PROJECT_SOURCE_DIR}/examples/roster.csv")
+set_tests_properties(schema_validators PROPERTIES FIXTURES_REQUIRED schema_tools SKIP_RETURN_CODE 77 TIMEOUT 300)
