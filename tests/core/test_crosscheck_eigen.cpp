@@ -1,5 +1,7 @@
-// Every kind with a numeric answer, solved by qtutor on 10,000 random inputs,
-// against Eigen (an independent implementation, in doubles).
+// Every kind with a numeric answer, solved by qtutor on 10,000 random inputs of
+// each component style (textbook numbers; three-decimal numbers; decimals and
+// fractions mixed), against Eigen (an independent implementation, in doubles).
+// None may be refused: the exact numbers have no size limit a homework reaches.
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -42,17 +44,22 @@ Eigen::AngleAxisd eigen_rotation(const Problem& p) { return {radians(*p.angle), 
 // Eigen, and compares component by component.
 void cross_check(Kind kind, std::uint64_t seed, const std::function<Problem(RandomInputs&)>& draw,
                  const std::function<std::vector<double>(const Problem&)>& expected) {
-    RandomInputs random(seed);
-    for (int i = 0; i < inputs_per_kind; ++i) {
-        Problem problem = draw(random);
-        problem.kind = kind;
-        const Solution solution = solve(problem);
-        const std::vector<double> want = expected(problem);
-        ASSERT_EQ(solution.answer.values.size(), want.size()) << kind_info(kind).name;
-        for (std::size_t c = 0; c < want.size(); ++c) {
-            const double got = solution.answer.values[c].to_double();
-            ASSERT_NEAR(got, want[c], 1e-9 * std::max(1.0, std::fabs(want[c])))
-                << kind_info(kind).name << " input " << i << " component " << c;
+    using qtutor::testing::ComponentStyle;
+    for (const ComponentStyle style : {ComponentStyle::Textbook, ComponentStyle::Decimals, ComponentStyle::DecimalsAndFractions}) {
+        RandomInputs random(seed, style);
+        const int style_number = static_cast<int>(style);
+        for (int i = 0; i < inputs_per_kind; ++i) {
+            Problem problem = draw(random);
+            problem.kind = kind;
+            Solution solution;
+            ASSERT_NO_THROW(solution = solve(problem)) << kind_info(kind).name << " style " << style_number << " input " << i;
+            const std::vector<double> want = expected(problem);
+            ASSERT_EQ(solution.answer.values.size(), want.size()) << kind_info(kind).name;
+            for (std::size_t c = 0; c < want.size(); ++c) {
+                const double got = solution.answer.values[c].to_double();
+                ASSERT_NEAR(got, want[c], 1e-9 * std::max(1.0, std::fabs(want[c])))
+                    << kind_info(kind).name << " style " << style_number << " input " << i << " component " << c;
+            }
         }
     }
 }

@@ -13,6 +13,10 @@
 
 namespace qtutor::cli {
 
+// Places of a decimal answer that does not terminate: more than the 4 of an
+// approximate step, since the operands' own digits say the user wants them.
+constexpr int decimal_answer_places = 6;
+
 std::string shell_quoted_operands(std::string_view operands) {
     // Brackets, parentheses and < > mean something to the shell: quote them.
     std::string out;
@@ -47,6 +51,8 @@ void setup_solve(CLI::App& app, int* status) {
         ->check(CLI::IsMember({"text", "md", "latex", "json"}))
         ->capture_default_str();
     solve->add_flag("--rationalize", options->rationalize, "Write 1/√7 as √7/7 (no roots in denominators)");
+    solve->add_flag("--fractions", options->fractions,
+                    "Exact fractions and roots even when an operand is a decimal (by default decimals in, decimals out)");
     solve->footer(kinds_help());
     // Operands are taken as they are, not as CLI11 positionals: CLI11 would
     // split "[2,1,0,1]" at its commas, and "-2" or "-k" must stay numbers.
@@ -67,6 +73,10 @@ int run_solve(const SolveOptions& options, std::ostream& out) {
 
     PrintOptions print_options;
     print_options.rationalize = options.rationalize;
+    if (solution.problem.written_in_decimals && !options.fractions) {
+        print_options.decimal_numbers = true;
+        print_options.decimals = decimal_answer_places;
+    }
     if (options.format == "json") {
         out << solution_json(solution, print_options).dump(2) << '\n';
     } else if (options.format == "md") {

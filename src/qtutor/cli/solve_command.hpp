@@ -15,6 +15,7 @@ struct SolveOptions {
     std::vector<std::string> operands;
     std::string format = "text";
     bool rationalize = false;
+    bool fractions = false; // exact fractions even when the operands were decimals
 };
 
 // Adds the `solve` subcommand to app; when it is chosen, runs it and stores

@@ -243,4 +243,11 @@ private:
 
 std::vector<Token> tokenize(std::string_view text) { return Lexer(text).run(); }
 
+bool has_decimal_literal(std::string_view text) {
+    for (const Token& t : tokenize(text)) {
+        if (t.kind == TokenKind::Number && t.text.find('.') != std::string_view::npos) return true;
+    }
+    return false;
+}
+
 } // namespace qtutor

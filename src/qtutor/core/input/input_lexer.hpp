@@ -49,4 +49,8 @@ struct Token {
 // Throws InputError at the first character that starts no token.
 std::vector<Token> tokenize(std::string_view text);
 
+// Whether text (already read without error) holds a number written with a
+// decimal point, 0.25 or .5: the user works in decimals.
+bool has_decimal_literal(std::string_view text);
+
 } // namespace qtutor

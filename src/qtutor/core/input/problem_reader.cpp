@@ -3,6 +3,7 @@
 #include <string_view>
 
 #include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/input/input_lexer.hpp"
 #include "qtutor/core/input/input_parser.hpp"
 
 namespace qtutor {
@@ -61,6 +62,7 @@ Problem read_problem(Kind kind, const std::vector<std::string>& operands) {
         const OperandName& operand = operand_named((*form)[i]);
         try {
             read_operand(problem, operand, operands[i]);
+            if (has_decimal_literal(operands[i])) problem.written_in_decimals = true;
         } catch (const InputError& e) {
             throw InputError("operand " + std::to_string(i + 1) + " (" + std::string(operand.name) + "): " + e.what(),
                              e.input(), e.position());

@@ -9,23 +9,6 @@ namespace qtutor {
 
 namespace {
 
-// Smallest prime factor of n > 1 found by trial division up to the bound,
-// or n itself when none is (n is then prime, or a product of large primes
-// that serves as one: see pick_factor).
-Integer smallest_factor(const Integer& n) {
-    if (n.is_even()) return 2;
-    if (auto small = n.to_int64()) {
-        for (std::int64_t p = 3; p <= *small / p && p <= trial_division_bound; p += 2) {
-            if (*small % p == 0) return p;
-        }
-        return n;
-    }
-    for (std::int64_t p = 3; p <= trial_division_bound; p += 2) {
-        if ((n % Integer(p)).is_zero()) return p;
-    }
-    return n;
-}
-
 // The product √a·√b of square-free a, b as k·√s: with g = gcd(a, b),
 // ab = g²·(a/g)(b/g) and (a/g)(b/g) is square-free again.
 SquareFreeSplit multiply_radicands(const Integer& a, const Integer& b) {
@@ -38,13 +21,13 @@ SquareFreeSplit multiply_radicands(const Integer& a, const Integer& b) {
 // A square-free f > 1 such that every radicand of the terms is either
 // divisible by f or prime to it, or 0 when all terms are rational. Then
 // x = a + b·√f with a, b free of √f, and √f is not in the field of a's and
-// b's roots, so each conjugate step removes √f. A prime is such an f; an
-// unfactored radicand is refined by gcds with the others until it is one.
+// b's roots, so each conjugate step removes √f. The first radicand, refined by
+// gcds with the others, is such an f: no factoring needed.
 Integer pick_factor(const std::vector<SurdTerm>& terms) {
     Integer f = 0;
     for (const auto& t : terms) {
         if (!t.radicand.is_one()) {
-            f = smallest_factor(t.radicand);
+            f = t.radicand;
             break;
         }
     }
@@ -60,19 +43,6 @@ Integer pick_factor(const std::vector<SurdTerm>& terms) {
         }
     }
     return f;
-}
-
-// Writes x = a + b·√f, where neither a nor b involves √f.
-void split_by_factor(const Exact& x, const Integer& f, Exact& a, Exact& b) {
-    a = Exact();
-    b = Exact();
-    for (const auto& t : x.terms()) {
-        if ((t.radicand % f).is_zero()) {
-            b += Exact::sqrt_of(t.radicand / f, t.coefficient);
-        } else {
-            a += Exact::sqrt_of(t.radicand, t.coefficient);
-        }
-    }
 }
 
 } // namespace
@@ -100,7 +70,7 @@ SquareFreeSplit split_square_free(const Integer& n) {
         if (auto small = rest.to_int64()) {
             if (p > *small / p / p) break;
             if (*small % p == 0) strip(p);
-        } else {
+        } else if (rest.remainder_of_magnitude(static_cast<std::uint32_t>(p)) == 0) {
             strip(p);
         }
     }
@@ -111,6 +81,25 @@ SquareFreeSplit split_square_free(const Integer& n) {
         square_free *= rest;
     }
     return {root, square_free};
+}
+
+void Exact::split_by_factor(const Integer& f, Exact& a, Exact& b) const {
+    a = Exact();
+    b = Exact();
+    for (const auto& t : m_terms) {
+        // r/f divides a square-free r, so it is square-free: no factoring.
+        if ((t.radicand % f).is_zero()) {
+            b.add_term({t.coefficient, t.radicand / f});
+        } else {
+            a.add_term(t);
+        }
+    }
+}
+
+Exact Exact::square_free_root(const Integer& f) {
+    Exact result;
+    result.add_term({1, f});
+    return result;
 }
 
 Exact::Exact(Rational value) {
@@ -178,7 +167,7 @@ int Exact::sign() const {
     const Integer p = pick_factor(m_terms);
     Exact a;
     Exact b;
-    split_by_factor(*this, p, a, b);
+    split_by_factor(p, a, b);
     const int sa = a.sign();
     const int sb = b.sign();
     if (sa == 0) return sb;
@@ -229,8 +218,8 @@ Exact& Exact::operator/=(const Exact& other) {
         const Integer p = pick_factor(divisor.m_terms);
         Exact a;
         Exact b;
-        split_by_factor(divisor, p, a, b);
-        const Exact conjugate = a - b * sqrt_of(p);
+        divisor.split_by_factor(p, a, b);
+        const Exact conjugate = a - b * square_free_root(p);
         numerator *= conjugate;
         divisor *= conjugate;
     }

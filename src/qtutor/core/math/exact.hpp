@@ -68,6 +68,10 @@ public:
 
 private:
     void add_term(const SurdTerm& term);
+    // x = a + b·√f with a, b free of √f, for f as pick_factor (exact.cpp) chooses it.
+    void split_by_factor(const Integer& f, Exact& a, Exact& b) const;
+    // √f for a square-free f, without factoring it again.
+    static Exact square_free_root(const Integer& f);
     std::vector<SurdTerm> m_terms;
 };
 

@@ -173,6 +173,14 @@ long double Integer::to_long_double() const {
     return m_big->value.convert_to<long double>();
 }
 
+std::uint32_t Integer::remainder_of_magnitude(std::uint32_t m) const {
+    if (!m_big) {
+        const auto magnitude = m_small < 0 ? static_cast<std::uint64_t>(-m_small) : static_cast<std::uint64_t>(m_small);
+        return static_cast<std::uint32_t>(magnitude % m);
+    }
+    return static_cast<std::uint32_t>(boost::multiprecision::integer_modulus(m_big->value, m));
+}
+
 std::size_t Integer::digit_count() const {
     if (!m_big) {
         std::uint64_t v = m_small < 0 ? static_cast<std::uint64_t>(-m_small) : static_cast<std::uint64_t>(m_small);

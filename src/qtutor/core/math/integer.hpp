@@ -57,6 +57,8 @@ public:
     bool is_even() const;
     std::string to_string() const;
     long double to_long_double() const;
+    // |value| mod m for 0 < m < 2^32, without a big temporary (trial division).
+    std::uint32_t remainder_of_magnitude(std::uint32_t m) const;
     // Number of decimal digits of |value| (1 for 0).
     std::size_t digit_count() const;
 

@@ -26,6 +26,9 @@ struct Problem {
     std::optional<Vec3> axis;
     std::optional<Angle> angle;
     std::optional<Vec3> vector;
+    // An operand was typed with a decimal point (0.25): the answer is shown in
+    // decimals (render's PrintOptions::decimal_numbers), the values stay exact.
+    bool written_in_decimals = false;
 };
 
 } // namespace qtutor

@@ -1,5 +1,6 @@
 #include "qtutor/render/print/answer_display.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,7 +35,40 @@ Expr shaped_literal(AnswerShape shape, std::vector<Expr> leaves) {
     throw std::logic_error("unknown answer shape");
 }
 
-Expr answer_expression(const Answer& answer) {
+namespace {
+
+// An exact rational whose denominator has no prime but 2 and 5: it prints as a decimal.
+bool is_terminating_decimal(const Number& n) {
+    if (!n.is_exact() || !n.exact().is_rational()) return false;
+    Integer den = n.exact().rational().den();
+    while ((den % 2).is_zero()) den /= 2;
+    while ((den % 5).is_zero()) den /= 5;
+    return den.is_one();
+}
+
+// "q⁻¹ ≈ [0.012346, …], to 6 decimal places": the label of the exact display, the
+// values rounded, and the places said, since ≈ alone does not say how close.
+Expr decimal_answer(const Answer& answer, const Expr& exact, const PrintOptions& options) {
+    std::vector<Expr> leaves;
+    for (const Number& value : answer.values) {
+        leaves.push_back(ex::num(is_terminating_decimal(value) ? value : Number::approximate(value.to_double())));
+    }
+    Expr rounded = shaped_literal(answer.shape, std::move(leaves));
+    if (exact && exact->kind == ExprKind::Chain && exact->children.size() >= 2 &&
+        exact->children.front()->kind != ExprKind::Number) {
+        rounded = ex::chain({exact->children.front(), rounded}, {Relation::Approx});
+    }
+    const int places = answer.shape == AnswerShape::Angle ? options.degree_decimals : options.decimals;
+    return ex::list({rounded, ex::text("to " + std::to_string(places) + " decimal places")});
+}
+
+} // namespace
+
+Expr answer_expression(const Answer& answer, const PrintOptions& options) {
+    if (options.decimal_numbers &&
+        !std::all_of(answer.values.begin(), answer.values.end(), [](const Number& n) { return is_terminating_decimal(n); })) {
+        return decimal_answer(answer, answer_expression(answer), options);
+    }
     if (answer.display) return answer.display;
     std::vector<Expr> leaves;
     for (std::size_t i = 0; i < answer.values.size(); ++i) {

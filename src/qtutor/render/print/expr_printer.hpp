@@ -19,6 +19,10 @@ struct PrintOptions {
     int degree_decimals = 2;  // places of an approximate number inside a Degrees node: 65.91°
     bool latex_breaks = true; // LaTeX: \allowbreak after top-level relations and commas (MathJax 3 lacks it)
     bool block_matrices = false; // render_text: matrices as multi-line blocks (print_block)
+    // Decimals in, decimals out: exact fractions whose denominators have no prime but 2
+    // and 5 print as decimals (−76.885953), and an answer with any other value is shown
+    // as "≈" decimals to `decimals` places (answer_expression).
+    bool decimal_numbers = false;
 };
 
 // The expression in the given syntax, on one line; an empty Expr gives "".

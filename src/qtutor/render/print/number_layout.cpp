@@ -34,15 +34,22 @@ std::optional<std::string> terminating_decimal(const Rational& r) {
     while ((den % 2).is_zero()) { den /= 2; ++twos; }
     while ((den % 5).is_zero()) { den /= 5; ++fives; }
     if (!den.is_one()) return std::nullopt;
-    const int places = std::max(twos, fives);
-    const Integer scaled = r.num().abs() * (Integer::power_of_ten(places) / r.den());
-    std::string digits = scaled.to_string();
-    if (digits.size() < static_cast<std::size_t>(places) + 1) digits.insert(0, static_cast<std::size_t>(places) + 1 - digits.size(), '0');
-    digits.insert(digits.size() - static_cast<std::size_t>(places), ".");
-    return digits;
+    return fixed_decimal(r.abs(), std::max(twos, fives));
 }
 
 } // namespace
+
+std::string fixed_decimal(const Rational& r, int places) {
+    places = std::max(places, 0);
+    const Integer scale = Integer::power_of_ten(places);
+    // round(r·10^places) = ⌊(2·num·10^places + den) / (2·den)⌋ for r ≥ 0.
+    const Integer scaled = (Integer(2) * r.num() * scale + r.den()) / (Integer(2) * r.den());
+    std::string digits = scaled.to_string();
+    const auto width = static_cast<std::size_t>(places) + 1;
+    if (digits.size() < width) digits.insert(0, width - digits.size(), '0');
+    if (places > 0) digits.insert(digits.size() - static_cast<std::size_t>(places), ".");
+    return digits;
+}
 
 std::optional<std::int64_t> exact_integer(const Number& n) {
     if (!n.is_exact()) return std::nullopt;
@@ -62,7 +69,7 @@ NumberLayout layout_number(const Number& n, NumberForm form, const PrintOptions&
         return layout;
     }
 
-    if (in_degrees && n.exact().is_rational() && !terms[0].coefficient.is_integer()) {
+    if ((in_degrees || options.decimal_numbers) && n.exact().is_rational() && !terms[0].coefficient.is_integer()) {
         if (auto digits = terminating_decimal(terms[0].coefficient)) {
             layout.negative = terms[0].coefficient.sign() < 0;
             layout.decimal = *digits;

@@ -33,6 +33,10 @@ struct NumberLayout {
 // descending radicand after the rational part, a positive term first where one
 // exists. Approximate values get options.decimals places (degree_decimals when
 // in_degrees, where exact terminating fractions print as decimals too: 22.5).
+// The digits of r ≥ 0 to `places` decimals, rounded half up: 1/8 to 2 places is "0.13",
+// 0.50 read from a student stays "0.50". Exact for any size of r.
+std::string fixed_decimal(const Rational& r, int places);
+
 NumberLayout layout_number(const Number& n, NumberForm form, const PrintOptions& options, bool in_degrees);
 
 // n's value when it is an exact integer that fits 64 bits (the

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "qtutor/render/print/answer_display.hpp"
+#include "qtutor/render/print/number_layout.hpp"
 #include "qtutor/render/solution/json_renderer.hpp"
 #include "qtutor/catalog/mistake_catalog.hpp"
 #include "qtutor/render/solution/text_renderer.hpp"
@@ -24,8 +25,10 @@ constexpr std::size_t page_width = 80;
 Expr leaf(const AnswerValue& written, bool radians) {
     const Number& value = written.value;
     if (written.digits && written.digits->decimal && !radians) {
-        const std::string digits =
-            fmt::format("{:.{}f}", std::fabs(value.to_double()), std::max(written.digits->decimal_places, 0));
+        // A decimal literal is an exact rational with a power of ten below: its digits, not a double's.
+        const std::string digits = value.is_exact() && value.exact().is_rational()
+                                       ? detail::fixed_decimal(value.exact().rational().abs(), written.digits->decimal_places)
+                                       : fmt::format("{:.{}f}", std::fabs(value.to_double()), std::max(written.digits->decimal_places, 0));
         const Expr text = ex::text(digits);
         return value.sign() < 0 ? ex::neg(text) : text;
     }

@@ -21,7 +21,7 @@ public:
             list(solution.steps, 0);
             m_out += "</details>\n";
         }
-        m_out += "<p class=\"answer\"><strong>Answer:</strong> " + html_math(answer_expression(solution.answer), m_options) +
+        m_out += "<p class=\"answer\"><strong>Answer:</strong> " + html_math(answer_expression(solution.answer, m_options), m_options) +
                  "</p>\n";
         for (const auto& note : solution.notes) {
             m_out += "<div class=\"note\">\n<p><em>Note:</em> " + body(note) + "</p>\n";

@@ -94,7 +94,7 @@ private:
                                    answer_shape_name(a.shape));
         }
         const bool angle = a.shape == AnswerShape::Angle;
-        json out = math(answer_expression(a));
+        json out = math(answer_expression(a, m_options));
         out["shape"] = answer_shape_name(a.shape);
         out["value"] = shaped(a.shape, a.values, [](const Number& n) { return json(n.to_double()); });
         out["exact"] = shaped(a.shape, a.values, [&](const Number& n) { return json(exact_string(n, angle)); });

@@ -17,7 +17,7 @@ public:
     std::string fragment(const Solution& solution) {
         m_out.clear();
         if (!solution.steps.empty()) enumerate(solution.steps, 0);
-        m_out += "\\noindent\\textbf{Answer:} " + math(answer_expression(solution.answer)) + "\n";
+        m_out += "\\noindent\\textbf{Answer:} " + math(answer_expression(solution.answer, m_options)) + "\n";
         for (const auto& note : solution.notes) {
             m_out += "\n\\noindent\\textit{Note:} " + item_body(note, "") + "\n";
             if (!note.substeps.empty()) enumerate(note.substeps, 0);

@@ -34,7 +34,7 @@ private:
     void body(const Solution& solution) {
         for (std::size_t i = 0; i < solution.steps.size(); ++i) step(solution.steps[i], fmt::format("{}.", i + 1), 0, true);
         if (!solution.steps.empty()) m_out += "\n";
-        m_out += "**Answer:** " + math(answer_expression(solution.answer)) + "\n";
+        m_out += "**Answer:** " + math(answer_expression(solution.answer, m_options)) + "\n";
         for (const auto& note : solution.notes) {
             m_out += "\n";
             step(note, "**Note:**", 0, false);

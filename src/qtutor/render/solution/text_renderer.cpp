@@ -27,7 +27,7 @@ public:
         m_recording = true;
         for (std::size_t i = 0; i < solution.steps.size(); ++i) step(solution.steps[i], fmt::format("{}.", i + 1), 0);
         m_recording = false;
-        const std::vector<std::string> answer = lines(answer_expression(solution.answer));
+        const std::vector<std::string> answer = lines(answer_expression(solution.answer, m_options));
         if (answer.size() == 1) {
             m_out += "\nAnswer: " + answer[0] + "\n";
         } else {
