@@ -7,6 +7,7 @@ include(GoogleTest)
 set(QTUTOR_TEST_CORE_SOURCES
   core/test_crosscheck_eigen.cpp
   core/test_exact.cpp
+  core/test_integer.cpp
   core/test_kind_registry.cpp
   core/test_properties.cpp
   core/test_utf8.cpp

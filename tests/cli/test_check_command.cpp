@@ -287,3 +287,19 @@ TEST(CheckCommand, AKeyFromSheetIsAcceptedForEveryKind) {
         EXPECT_EQ(r.status, 0) << id << ": " << r.out << r.err;
     }
 }
+
+// √2/2 to 38 decimals: read exactly (no 64-bit limit, no double), shown digit for
+// digit as typed, trailing zero included, and correct by the significant-figures rule.
+TEST(CheckCommand, ALongDecimalIsReadExactlyAndShownAsTyped) {
+    const fs::path key =
+        make_key(fresh_folder("check-long-decimal"), {"--sections", "rotation", "--seed", "3", "--count", "6"});
+    ASSERT_EQ(key_item(key, "rotation-2")["answer"]["exact"][0], "-sqrt(2)/2");
+    const std::string root_half = "0.70710678118654752440084436210484903928";
+    const auto r = check({"--key", key.string(), "--item", "rotation-2", "--answer", "[-" + root_half + ", 0, -0.5, 0.50]"});
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_CONTAINS(r.out, "Read as: q = [\u2212" + root_half + ", 0, \u22120.5, 0.50]\n");
+    EXPECT_CONTAINS(r.out, "Verdict: correct\n");
+    // Off in the 2nd significant figure: wrong, however many digits follow.
+    const auto wrong = check({"--key", key.string(), "--item", "rotation-2", "--answer", "[-0.71710678118654752440084436210484903928, 0, -0.5, 0.5]"});
+    EXPECT_EQ(wrong.status, 1) << wrong.out;
+}

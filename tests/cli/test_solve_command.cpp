@@ -169,3 +169,37 @@ TEST(SolveCommand, OnlyNumbersBeyondTheDigitLimitAreRefused) {
     EXPECT_EQ(computed.status, 0) << computed.err;
     EXPECT_NE(computed.out.find("Answer: N(q) = 32000000000000000000"), std::string::npos) << computed.out;
 }
+
+// Decimals in, decimals out (the values checked with Python's fractions): a product
+// of decimals terminates and prints digit for digit, steps included; an inverse that
+// does not terminate prints ≈ to the places it states; --fractions keeps fractions.
+TEST(SolveCommand, DecimalOperandsGiveDecimalAnswers) {
+    const auto product = solve({"product", "[1.234,2.345,3.456,4.567]", "[5.678,6.789,7.891,8.912]"});
+    ASSERT_EQ(product.status, 0) << product.err;
+    EXPECT_NE(product.out.find("Answer: q₁q₂ = [−76.885953, 16.454211, 39.467385, 31.970445]\n"), std::string::npos)
+        << product.out;
+    EXPECT_NE(product.out.find("(4.567)(8.912) = 83.892605\n"), std::string::npos) << product.out; // steps in decimals too
+    EXPECT_EQ(product.out.find("/1000000"), std::string::npos) << product.out;
+
+    const auto inverse = solve({"inverse", "[0.5,1.5,0,2]"});
+    ASSERT_EQ(inverse.status, 0) << inverse.err;
+    EXPECT_NE(inverse.out.find("Answer: q⁻¹ ≈ [0.076923, −0.230769, 0, −0.307692], to 6 decimal places\n"),
+              std::string::npos)
+        << inverse.out;
+    EXPECT_NE(inverse.out.find("q⁻¹ = q̃/N(q) = q̃/6.5 = [1/13, −3/13, 0, −4/13]"), std::string::npos)
+        << inverse.out; // exact steps stay exact
+
+    const auto fractions = solve({"inverse", "[0.5,1.5,0,2]", "--fractions"});
+    ASSERT_EQ(fractions.status, 0) << fractions.err;
+    EXPECT_NE(fractions.out.find("Answer: q⁻¹ = [1/13, −3/13, 0, −4/13]\n"), std::string::npos) << fractions.out;
+
+    // The matrix the 64-bit engine refused, and integers with no decimal point as before.
+    const auto matrix = solve({"matrix", "[1.617,9,8/9,-3]"});
+    ASSERT_EQ(matrix.status, 0) << matrix.err;
+    EXPECT_NE(matrix.out.find("Answer: R ≈ [[0.790372, 0.275168, −0.547352], [0.067427, −0.927096, −0.368710], "
+                              "[−0.608905, 0.254512, −0.751304]], to 6 decimal places"),
+              std::string::npos)
+        << matrix.out;
+    const auto integers = solve({"inverse", "[1,2,2,1]"});
+    EXPECT_NE(integers.out.find("Answer: q⁻¹ = [1/10, −1/5, −1/5, −1/10]\n"), std::string::npos) << integers.out;
+}

@@ -203,6 +203,20 @@ TEST(CrossCheckEigen, Rotate) {
         [](const Problem& p) { return values(Eigen::Vector3d(Eigen::Quaterniond(eigen_rotation(p)) * to_eigen(*p.vector))); });
 }
 
+// Rotation by a given quaternion, which qtutor normalizes first (the case the
+// 64-bit engine refused most often with decimals and fractions mixed).
+TEST(CrossCheckEigen, RotateByAQuaternion) {
+    cross_check(
+        Kind::Rotate, 29,
+        [](RandomInputs& r) {
+            Problem p;
+            p.quaternions = {r.nonzero_quaternion()};
+            p.vector = r.vector();
+            return p;
+        },
+        [](const Problem& p) { return values(Eigen::Vector3d(to_eigen(p.quaternions[0]).normalized() * to_eigen(*p.vector))); });
+}
+
 TEST(CrossCheckEigen, Matrix) {
     cross_check(
         Kind::Matrix, 27,
