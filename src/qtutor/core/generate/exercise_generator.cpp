@@ -23,8 +23,8 @@ constexpr int max_draw_attempts = 20'000;
 constexpr int max_repeat_attempts = 2'000;
 
 // Computes the candidate's answer without steps (solve_answer) and the sign of each
-// value, where exact numbers too large overflow: a candidate whose numbers outgrow
-// 64 bits is found here, as an OverflowError, and redrawn instead of failing later.
+// value: a candidate that fails (numbers beyond Integer's digit limit, an OverflowError)
+// is found here and redrawn instead of failing later.
 void require_exact_answer(const Problem& candidate) {
     for (const Number& value : solve_answer(candidate).values) (void)value.sign();
 }

@@ -14,7 +14,6 @@ class Rational {
 public:
     Rational() = default;
     Rational(std::int64_t value) : m_num(value) {} // NOLINT(google-explicit-constructor): integers are rationals
-    Rational(int value) : m_num(value) {}          // NOLINT(google-explicit-constructor)
     Rational(Integer value) : m_num(std::move(value)) {} // NOLINT(google-explicit-constructor)
     Rational(Integer numerator, Integer denominator);
 
