@@ -47,10 +47,35 @@ Integer pick_factor(const std::vector<SurdTerm>& terms) {
 
 } // namespace
 
+namespace {
+
+// split_square_free for n that fits 64 bits, in machine integers: the cube root
+// of n is at most about 2·10^6, and every step fits.
+SquareFreeSplit split_small(std::int64_t n) {
+    std::int64_t root = 1;
+    std::int64_t square_free = 1;
+    std::int64_t rest = n;
+    for (std::int64_t p = 2; p <= rest / p / p; p += (p == 2 ? 1 : 2)) {
+        int count = 0;
+        while (rest % p == 0) {
+            rest /= p;
+            ++count;
+        }
+        for (int i = 0; i < count / 2; ++i) root *= p;
+        if (count % 2 == 1) square_free *= p;
+    }
+    const Integer r = isqrt(Integer(rest));
+    if (r * r == Integer(rest)) return {Integer(root) * r, Integer(square_free)};
+    return {Integer(root), Integer(square_free) * Integer(rest)};
+}
+
+} // namespace
+
 SquareFreeSplit split_square_free(const Integer& n) {
     if (n.sign() < 0) throw MathError("square root of a negative number");
     if (n.is_zero()) return {0, 1};
     if (n.is_one()) return {1, 1};
+    if (n.is_small()) return split_small(n.small_value());
     // Strip primes up to the cube root (at most the bound); when the cube root
     // was reached, what remains has at most two prime factors, so it is 1, p,
     // p·q or p², and only the last is a square.

@@ -33,14 +33,9 @@ std::unique_ptr<Integer::Big, Integer::BigDeleter> Integer::copy_big(const Big& 
     return std::unique_ptr<Big, BigDeleter>(new Big{big.value});
 }
 
-void Integer::assign(std::int64_t value) {
-    if (value >= min_small) {
-        m_small = value;
-        m_big.reset();
-    } else {
-        m_small = 0;
-        m_big.reset(new Big{BigInt(value)});
-    }
+void Integer::assign_big(std::int64_t value) {
+    m_small = 0;
+    m_big.reset(new Big{BigInt(value)});
 }
 
 // Every big result passes here: back to 64 bits when it fits, refused beyond the limit.
@@ -93,6 +88,7 @@ void Integer::multiply_big(const Integer& other) {
 }
 
 void Integer::divide_big(const Integer& other, bool remainder) {
+    if (other.is_zero()) throw MathError("division by zero");
     BigInt x = to_big(*this);
     const BigInt y = to_big(other);
     if (remainder) {
@@ -101,26 +97,6 @@ void Integer::divide_big(const Integer& other, bool remainder) {
         x /= y;
     }
     normalise(std::move(x), m_small, m_big);
-}
-
-Integer& Integer::operator/=(const Integer& other) {
-    if (other.is_zero()) throw MathError("division by zero");
-    if (!m_big && !other.m_big) {
-        m_small /= other.m_small; // no overflow: INT64_MIN is never small
-        return *this;
-    }
-    divide_big(other, false);
-    return *this;
-}
-
-Integer& Integer::operator%=(const Integer& other) {
-    if (other.is_zero()) throw MathError("division by zero");
-    if (!m_big && !other.m_big) {
-        m_small %= other.m_small;
-        return *this;
-    }
-    divide_big(other, true);
-    return *this;
 }
 
 Integer Integer::from_decimal(std::string_view digits) {
@@ -153,15 +129,9 @@ Integer Integer::power_of_ten(int exponent) {
     return result;
 }
 
-int Integer::sign() const {
-    if (!m_big) return (m_small > 0) - (m_small < 0);
-    return m_big->value.sign();
-}
+int Integer::big_sign() const { return m_big->value.sign(); }
 
-bool Integer::is_even() const {
-    if (!m_big) return m_small % 2 == 0;
-    return !boost::multiprecision::bit_test(m_big->value, 0);
-}
+bool Integer::big_is_even() const { return !boost::multiprecision::bit_test(m_big->value, 0); }
 
 std::string Integer::to_string() const {
     if (!m_big) return std::to_string(m_small);
@@ -194,19 +164,13 @@ std::size_t Integer::digit_count() const {
     return magnitude(m_big->value).str().size();
 }
 
-Integer Integer::operator-() const {
-    if (!m_big) {
-        Integer r;
-        r.m_small = -m_small; // safe: INT64_MIN is never small
-        return r;
-    }
+Integer Integer::big_negated() const {
     Integer r;
     normalise(BigInt(-m_big->value), r.m_small, r.m_big);
     return r;
 }
 
-Integer gcd(const Integer& a, const Integer& b) {
-    if (!a.m_big && !b.m_big) return Integer(std::gcd(a.m_small, b.m_small));
+Integer Integer::big_gcd(const Integer& a, const Integer& b) {
     Integer r;
     normalise(BigInt(boost::multiprecision::gcd(to_big(a), to_big(b))), r.m_small, r.m_big);
     return r;
@@ -248,10 +212,7 @@ void scaled(const Integer& n, long double& mantissa, long& exponent) {
 
 } // namespace
 
-long double ratio_to_long_double(const Integer& a, const Integer& b) {
-    if (a.is_small() && b.is_small()) {
-        return static_cast<long double>(*a.to_int64()) / static_cast<long double>(*b.to_int64());
-    }
+long double big_ratio_to_long_double(const Integer& a, const Integer& b) {
     long double ma;
     long double mb;
     long ea;
@@ -261,8 +222,7 @@ long double ratio_to_long_double(const Integer& a, const Integer& b) {
     return std::ldexp(ma / mb, static_cast<int>(ea - eb));
 }
 
-long double sqrt_to_long_double(const Integer& n) {
-    if (n.is_small()) return std::sqrt(static_cast<long double>(*n.to_int64()));
+long double big_sqrt_to_long_double(const Integer& n) {
     long double m;
     long e;
     scaled(n, m, e);

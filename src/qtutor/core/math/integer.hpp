@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <compare>
 #include <cstddef>
 #include <cstdint>
@@ -51,10 +52,13 @@ public:
         return m_small;
     }
 
-    int sign() const;
+    // The value when is_small() (the fast paths of Rational and Exact test that first).
+    std::int64_t small_value() const { return m_small; }
+
+    int sign() const { return m_big ? big_sign() : (m_small > 0) - (m_small < 0); }
     bool is_zero() const { return !m_big && m_small == 0; }
     bool is_one() const { return !m_big && m_small == 1; }
-    bool is_even() const;
+    bool is_even() const { return m_big ? big_is_even() : m_small % 2 == 0; }
     std::string to_string() const;
     long double to_long_double() const;
     // |value| mod m for 0 < m < 2^32, without a big temporary (trial division).
@@ -62,7 +66,12 @@ public:
     // Number of decimal digits of |value| (1 for 0).
     std::size_t digit_count() const;
 
-    Integer operator-() const;
+    Integer operator-() const {
+        if (m_big) return big_negated();
+        Integer r;
+        r.m_small = -m_small; // safe: INT64_MIN is never small
+        return r;
+    }
     Integer abs() const { return sign() < 0 ? -*this : *this; }
     Integer& operator+=(const Integer& other);
     Integer& operator-=(const Integer& other);
@@ -87,7 +96,10 @@ public:
     }
 
     // gcd of the absolute values; gcd(0, 0) = 0.
-    friend Integer gcd(const Integer& a, const Integer& b);
+    friend Integer gcd(const Integer& a, const Integer& b) {
+        if (!a.m_big && !b.m_big) return Integer(small_gcd(a.m_small, b.m_small));
+        return big_gcd(a, b);
+    }
     // ⌊√n⌋ for n ≥ 0.
     friend Integer isqrt(const Integer& n);
 
@@ -100,7 +112,30 @@ public:
 
 private:
     static constexpr std::int64_t min_small = std::numeric_limits<std::int64_t>::min() + 1;
-    void assign(std::int64_t value);
+    void assign(std::int64_t value) {
+        if (value >= min_small) {
+            m_small = value;
+            m_big.reset();
+        } else {
+            assign_big(value);
+        }
+    }
+    // Euclid on the magnitudes; no overflow, as INT64_MIN is never small.
+    static std::int64_t small_gcd(std::int64_t a, std::int64_t b) {
+        std::uint64_t x = a < 0 ? static_cast<std::uint64_t>(-a) : static_cast<std::uint64_t>(a);
+        std::uint64_t y = b < 0 ? static_cast<std::uint64_t>(-b) : static_cast<std::uint64_t>(b);
+        while (y != 0) {
+            const std::uint64_t t = x % y;
+            x = y;
+            y = t;
+        }
+        return static_cast<std::int64_t>(x);
+    }
+    void assign_big(std::int64_t value);
+    int big_sign() const;
+    bool big_is_even() const;
+    Integer big_negated() const;
+    static Integer big_gcd(const Integer& a, const Integer& b);
     static std::unique_ptr<Big, BigDeleter> copy_big(const Big& big);
     static int compare_big(const Integer& a, const Integer& b);
     // Slow paths: the operation on cpp_int values, normalised back.
@@ -113,9 +148,17 @@ private:
 };
 
 // The ratio a/b as a long double, also when a and b are each beyond its range.
-long double ratio_to_long_double(const Integer& a, const Integer& b);
+long double big_ratio_to_long_double(const Integer& a, const Integer& b);
+inline long double ratio_to_long_double(const Integer& a, const Integer& b) {
+    if (a.is_small() && b.is_small()) return static_cast<long double>(a.small_value()) / static_cast<long double>(b.small_value());
+    return big_ratio_to_long_double(a, b);
+}
 // √n as a long double for n ≥ 0, also when n is beyond its range.
-long double sqrt_to_long_double(const Integer& n);
+long double big_sqrt_to_long_double(const Integer& n);
+inline long double sqrt_to_long_double(const Integer& n) {
+    if (n.is_small()) return std::sqrt(static_cast<long double>(n.small_value()));
+    return big_sqrt_to_long_double(n);
+}
 
 // The largest number of decimal digits an Integer may have: far beyond any
 // homework, small enough that one operation never takes noticeable time.
@@ -148,6 +191,27 @@ inline Integer& Integer::operator*=(const Integer& other) {
         return *this;
     }
     multiply_big(other);
+    return *this;
+}
+
+// Division by a small nonzero value stays small (INT64_MIN is never small, so
+// no quotient overflows); zero and big operands take the slow path, which throws
+// MathError for zero.
+inline Integer& Integer::operator/=(const Integer& other) {
+    if (!m_big && !other.m_big && other.m_small != 0) {
+        m_small /= other.m_small;
+        return *this;
+    }
+    divide_big(other, false);
+    return *this;
+}
+
+inline Integer& Integer::operator%=(const Integer& other) {
+    if (!m_big && !other.m_big && other.m_small != 0) {
+        m_small %= other.m_small;
+        return *this;
+    }
+    divide_big(other, true);
     return *this;
 }
 

@@ -1,8 +1,54 @@
 #include "qtutor/core/math/rational.hpp"
 
+#include <limits>
+#include <numeric>
+
 #include "qtutor/core/base/errors.hpp"
 
 namespace qtutor {
+
+namespace {
+
+__extension__ using Int128 = __int128;
+
+// The 64-bit fast paths: the old engine's checked arithmetic, used while every
+// value fits; false (nothing computed) when one would overflow, and the
+// operation then runs on Integers.
+bool fits(std::int64_t v) { return v != std::numeric_limits<std::int64_t>::min(); }
+
+bool small_sum(std::int64_t an, std::int64_t ad, std::int64_t bn, std::int64_t bd, std::int64_t& num, std::int64_t& den) {
+    // Work over lcm(den) rather than den*den to keep intermediates small.
+    const std::int64_t g = std::gcd(ad, bd);
+    std::int64_t left;
+    std::int64_t right;
+    if (__builtin_mul_overflow(an, bd / g, &left) || __builtin_mul_overflow(bn, ad / g, &right) ||
+        __builtin_add_overflow(left, right, &num) || __builtin_mul_overflow(ad / g, bd, &den) || !fits(num)) {
+        return false;
+    }
+    const std::int64_t common = std::gcd(num < 0 ? -num : num, den);
+    if (common > 1) {
+        num /= common;
+        den /= common;
+    }
+    if (num == 0) den = 1;
+    return true;
+}
+
+bool small_product(std::int64_t an, std::int64_t ad, std::int64_t bn, std::int64_t bd, std::int64_t& num,
+                   std::int64_t& den) {
+    // Cross-cancel first: a/b and c/d are in lowest terms, so the product then is too.
+    const std::int64_t g1 = std::gcd(an < 0 ? -an : an, bd);
+    const std::int64_t g2 = std::gcd(bn < 0 ? -bn : bn, ad);
+    const std::int64_t a = g1 > 1 ? an / g1 : an;
+    const std::int64_t d = g1 > 1 ? bd / g1 : bd;
+    const std::int64_t c = g2 > 1 ? bn / g2 : bn;
+    const std::int64_t b = g2 > 1 ? ad / g2 : ad;
+    if (__builtin_mul_overflow(a, c, &num) || __builtin_mul_overflow(b, d, &den) || !fits(num)) return false;
+    if (num == 0) den = 1;
+    return true;
+}
+
+} // namespace
 
 Rational::Rational(Integer numerator, Integer denominator) {
     if (denominator.is_zero()) throw MathError("division by zero");
@@ -27,11 +73,15 @@ Rational Rational::operator-() const {
 }
 
 Rational& Rational::operator+=(const Rational& other) {
-    if (m_den.is_one() && other.m_den.is_one()) {
-        m_num += other.m_num;
-        return *this;
+    if (m_num.is_small() && m_den.is_small() && other.m_num.is_small() && other.m_den.is_small()) {
+        std::int64_t num;
+        std::int64_t den;
+        if (small_sum(m_num.small_value(), m_den.small_value(), other.m_num.small_value(), other.m_den.small_value(), num, den)) {
+            m_num = num;
+            m_den = den;
+            return *this;
+        }
     }
-    // Work over lcm(den) rather than den*den to keep intermediates small.
     const Integer g = gcd(m_den, other.m_den);
     Integer left = m_num * (other.m_den / g);
     left += other.m_num * (m_den / g);
@@ -42,6 +92,15 @@ Rational& Rational::operator+=(const Rational& other) {
 Rational& Rational::operator-=(const Rational& other) { return *this += -other; }
 
 Rational& Rational::operator*=(const Rational& other) {
+    if (m_num.is_small() && m_den.is_small() && other.m_num.is_small() && other.m_den.is_small()) {
+        std::int64_t num;
+        std::int64_t den;
+        if (small_product(m_num.small_value(), m_den.small_value(), other.m_num.small_value(), other.m_den.small_value(), num, den)) {
+            m_num = num;
+            m_den = den;
+            return *this;
+        }
+    }
     // Cross-cancel first, so the intermediates stay as small as the result.
     const Integer g1 = gcd(m_num, other.m_den);
     const Integer g2 = gcd(other.m_num, m_den);
@@ -65,6 +124,11 @@ Rational& Rational::operator/=(const Rational& other) {
 }
 
 std::strong_ordering operator<=>(const Rational& a, const Rational& b) {
+    if (a.m_num.is_small() && a.m_den.is_small() && b.m_num.is_small() && b.m_den.is_small()) {
+        // Exact through 128-bit cross products.
+        return static_cast<Int128>(a.m_num.small_value()) * b.m_den.small_value() <=>
+               static_cast<Int128>(b.m_num.small_value()) * a.m_den.small_value();
+    }
     if (a.m_den == b.m_den) return a.m_num <=> b.m_num;
     return a.m_num * b.m_den <=> b.m_num * a.m_den;
 }
