@@ -91,7 +91,11 @@ SquareFreeSplit split_square_free(const Integer& n) {
         for (int i = 0; i < count / 2; ++i) root *= Integer(p);
         if (count % 2 == 1) square_free *= Integer(p);
     };
-    for (std::int64_t p = 2; p <= trial_division_bound; p += (p == 2 ? 1 : 2)) {
+    // Each candidate divisor costs a pass over n's digits: a bound that shrinks as n
+    // grows keeps a 10,000-digit radicand to a fraction of a second (10^6 up to ~180 digits).
+    const std::int64_t bound =
+        std::clamp<std::int64_t>(600'000'000 / static_cast<std::int64_t>(n.bit_length()), 1'000, trial_division_bound);
+    for (std::int64_t p = 2; p <= bound; p += (p == 2 ? 1 : 2)) {
         if (auto small = rest.to_int64()) {
             if (p > *small / p / p) break;
             if (*small % p == 0) strip(p);

@@ -77,8 +77,9 @@ private:
 
 // n = k²·s; returns {k, s}. Throws MathError for n < 0. s is square-free
 // whenever n < 10^18 (trial division to the cube root); above that, primes up to
-// trial_division_bound are divided out and the rest is kept whole unless it is
-// a perfect square (a square of a prime beyond the bound is then left inside s).
+// trial_division_bound (less for n of more than ~180 digits, so that the work
+// stays bounded) are divided out and the rest is kept whole unless it is a
+// perfect square (a square of a prime beyond the bound is then left inside s).
 struct SquareFreeSplit {
     Integer root;      // k
     Integer radicand;  // s

@@ -151,6 +151,19 @@ std::uint32_t Integer::remainder_of_magnitude(std::uint32_t m) const {
     return static_cast<std::uint32_t>(boost::multiprecision::integer_modulus(m_big->value, m));
 }
 
+std::size_t Integer::bit_length() const {
+    if (!m_big) {
+        std::uint64_t v = m_small < 0 ? static_cast<std::uint64_t>(-m_small) : static_cast<std::uint64_t>(m_small);
+        std::size_t bits = 0;
+        while (v != 0) {
+            v >>= 1;
+            ++bits;
+        }
+        return bits;
+    }
+    return boost::multiprecision::msb(magnitude(m_big->value)) + 1;
+}
+
 std::size_t Integer::digit_count() const {
     if (!m_big) {
         std::uint64_t v = m_small < 0 ? static_cast<std::uint64_t>(-m_small) : static_cast<std::uint64_t>(m_small);

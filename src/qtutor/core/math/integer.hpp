@@ -63,6 +63,8 @@ public:
     long double to_long_double() const;
     // |value| mod m for 0 < m < 2^32, without a big temporary (trial division).
     std::uint32_t remainder_of_magnitude(std::uint32_t m) const;
+    // Number of bits of |value| (0 for 0).
+    std::size_t bit_length() const;
     // Number of decimal digits of |value| (1 for 0).
     std::size_t digit_count() const;
 
