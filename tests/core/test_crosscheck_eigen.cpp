@@ -83,6 +83,20 @@ Problem axis_and_angle(RandomInputs& r) {
     return p;
 }
 
+// A problem of `draw` with a vector to rotate, drawn after its other operands.
+std::function<Problem(RandomInputs&)> with_vector(Problem (*draw)(RandomInputs&)) {
+    return [draw](RandomInputs& r) {
+        Problem p = draw(r);
+        p.vector = r.vector();
+        return p;
+    };
+}
+
+// The problem's vector turned by the unit quaternion q, as Eigen computes it.
+std::vector<double> rotated(const Eigen::Quaterniond& q, const Problem& p) {
+    return values(Eigen::Vector3d(q * to_eigen(*p.vector)));
+}
+
 } // namespace
 
 TEST(CrossCheckEigen, Parts) {
@@ -193,28 +207,15 @@ TEST(CrossCheckEigen, Vector) {
 }
 
 TEST(CrossCheckEigen, Rotate) {
-    cross_check(
-        Kind::Rotate, 26,
-        [](RandomInputs& r) {
-            Problem p = axis_and_angle(r);
-            p.vector = r.vector();
-            return p;
-        },
-        [](const Problem& p) { return values(Eigen::Vector3d(Eigen::Quaterniond(eigen_rotation(p)) * to_eigen(*p.vector))); });
+    cross_check(Kind::Rotate, 26, with_vector(axis_and_angle),
+                [](const Problem& p) { return rotated(Eigen::Quaterniond(eigen_rotation(p)), p); });
 }
 
 // Rotation by a given quaternion, which qtutor normalizes first (the case the
 // 64-bit engine refused most often with decimals and fractions mixed).
 TEST(CrossCheckEigen, RotateByAQuaternion) {
-    cross_check(
-        Kind::Rotate, 29,
-        [](RandomInputs& r) {
-            Problem p;
-            p.quaternions = {r.nonzero_quaternion()};
-            p.vector = r.vector();
-            return p;
-        },
-        [](const Problem& p) { return values(Eigen::Vector3d(to_eigen(p.quaternions[0]).normalized() * to_eigen(*p.vector))); });
+    cross_check(Kind::Rotate, 29, with_vector(one_quaternion),
+                [](const Problem& p) { return rotated(to_eigen(p.quaternions[0]).normalized(), p); });
 }
 
 TEST(CrossCheckEigen, Matrix) {

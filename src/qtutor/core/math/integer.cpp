@@ -56,10 +56,11 @@ static void normalise(BigInt&& value, std::int64_t& small, std::unique_ptr<Integ
     }
 }
 
+// At least one operand is big; cpp_int compares with an int64 in place, so nothing is copied.
 int Integer::compare_big(const Integer& a, const Integer& b) {
-    const BigInt x = to_big(a);
-    const BigInt y = to_big(b);
-    return x.compare(y) < 0 ? -1 : (x.compare(y) > 0 ? 1 : 0);
+    const int order = a.m_big ? (b.m_big ? a.m_big->value.compare(b.m_big->value) : a.m_big->value.compare(b.m_small))
+                              : -b.m_big->value.compare(a.m_small);
+    return (order > 0) - (order < 0);
 }
 
 void Integer::add_big(const Integer& other, bool subtract) {

@@ -143,6 +143,7 @@ private:
     // Slow paths: the operation on cpp_int values, normalised back.
     void add_big(const Integer& other, bool subtract);
     void multiply_big(const Integer& other);
+    Integer& divide(const Integer& other, bool remainder);
     void divide_big(const Integer& other, bool remainder);
 
     std::int64_t m_small = 0;   // the value when m_big is null
@@ -196,24 +197,18 @@ inline Integer& Integer::operator*=(const Integer& other) {
     return *this;
 }
 
+inline Integer& Integer::operator/=(const Integer& other) { return divide(other, false); }
+inline Integer& Integer::operator%=(const Integer& other) { return divide(other, true); }
+
 // Division by a small nonzero value stays small (INT64_MIN is never small, so
 // no quotient overflows); zero and big operands take the slow path, which throws
 // MathError for zero.
-inline Integer& Integer::operator/=(const Integer& other) {
+inline Integer& Integer::divide(const Integer& other, bool remainder) {
     if (!m_big && !other.m_big && other.m_small != 0) {
-        m_small /= other.m_small;
+        m_small = remainder ? m_small % other.m_small : m_small / other.m_small;
         return *this;
     }
-    divide_big(other, false);
-    return *this;
-}
-
-inline Integer& Integer::operator%=(const Integer& other) {
-    if (!m_big && !other.m_big && other.m_small != 0) {
-        m_small %= other.m_small;
-        return *this;
-    }
-    divide_big(other, true);
+    divide_big(other, remainder);
     return *this;
 }
 

@@ -50,6 +50,18 @@ bool small_product(std::int64_t an, std::int64_t ad, std::int64_t bn, std::int64
 
 } // namespace
 
+bool Rational::apply_small(const Rational& other, SmallFormula formula) {
+    if (!(m_num.is_small() && m_den.is_small() && other.m_num.is_small() && other.m_den.is_small())) return false;
+    std::int64_t num;
+    std::int64_t den;
+    if (!formula(m_num.small_value(), m_den.small_value(), other.m_num.small_value(), other.m_den.small_value(), num, den)) {
+        return false;
+    }
+    m_num = num;
+    m_den = den;
+    return true;
+}
+
 Rational::Rational(Integer numerator, Integer denominator) {
     if (denominator.is_zero()) throw MathError("division by zero");
     if (denominator.sign() < 0) {
@@ -73,15 +85,7 @@ Rational Rational::operator-() const {
 }
 
 Rational& Rational::operator+=(const Rational& other) {
-    if (m_num.is_small() && m_den.is_small() && other.m_num.is_small() && other.m_den.is_small()) {
-        std::int64_t num;
-        std::int64_t den;
-        if (small_sum(m_num.small_value(), m_den.small_value(), other.m_num.small_value(), other.m_den.small_value(), num, den)) {
-            m_num = num;
-            m_den = den;
-            return *this;
-        }
-    }
+    if (apply_small(other, small_sum)) return *this;
     const Integer g = gcd(m_den, other.m_den);
     Integer left = m_num * (other.m_den / g);
     left += other.m_num * (m_den / g);
@@ -92,15 +96,7 @@ Rational& Rational::operator+=(const Rational& other) {
 Rational& Rational::operator-=(const Rational& other) { return *this += -other; }
 
 Rational& Rational::operator*=(const Rational& other) {
-    if (m_num.is_small() && m_den.is_small() && other.m_num.is_small() && other.m_den.is_small()) {
-        std::int64_t num;
-        std::int64_t den;
-        if (small_product(m_num.small_value(), m_den.small_value(), other.m_num.small_value(), other.m_den.small_value(), num, den)) {
-            m_num = num;
-            m_den = den;
-            return *this;
-        }
-    }
+    if (apply_small(other, small_product)) return *this;
     // Cross-cancel first, so the intermediates stay as small as the result.
     const Integer g1 = gcd(m_num, other.m_den);
     const Integer g2 = gcd(other.m_num, m_den);

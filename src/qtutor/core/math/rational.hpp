@@ -43,6 +43,11 @@ public:
     Rational abs() const { return m_num.sign() < 0 ? -*this : *this; }
 
 private:
+    // A checked 64-bit formula of (a/b, c/d) giving num/den, false on overflow.
+    using SmallFormula = bool (*)(std::int64_t, std::int64_t, std::int64_t, std::int64_t, std::int64_t&, std::int64_t&);
+    // Applies it while all four parts fit 64 bits; false (nothing changed) otherwise.
+    bool apply_small(const Rational& other, SmallFormula formula);
+
     Integer m_num = 0;
     Integer m_den = 1;
 };

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "qtutor/render/print/number_layout.hpp"
+
 namespace qtutor {
 
 const char* answer_shape_name(AnswerShape shape) {
@@ -39,11 +41,7 @@ namespace {
 
 // An exact rational whose denominator has no prime but 2 and 5: it prints as a decimal.
 bool is_terminating_decimal(const Number& n) {
-    if (!n.is_exact() || !n.exact().is_rational()) return false;
-    Integer den = n.exact().rational().den();
-    while ((den % 2).is_zero()) den /= 2;
-    while ((den % 5).is_zero()) den /= 5;
-    return den.is_one();
+    return n.is_exact() && n.exact().is_rational() && detail::terminating_decimal_places(n.exact().rational());
 }
 
 // "q⁻¹ ≈ [0.012346, …], to 6 decimal places": the label of the exact display, the

@@ -26,18 +26,24 @@ NumberLayout decimal_layout(double value, int places) {
     return layout;
 }
 
-// 45/2 → "22.5": a rational whose denominator has no prime but 2 and 5, else nothing.
+// 45/2 → "22.5": the digits of a terminating rational, else nothing.
 std::optional<std::string> terminating_decimal(const Rational& r) {
+    const std::optional<int> places = terminating_decimal_places(r);
+    if (!places) return std::nullopt;
+    return fixed_decimal(r.abs(), *places);
+}
+
+} // namespace
+
+std::optional<int> terminating_decimal_places(const Rational& r) {
     Integer den = r.den();
     int twos = 0;
     int fives = 0;
     while ((den % 2).is_zero()) { den /= 2; ++twos; }
     while ((den % 5).is_zero()) { den /= 5; ++fives; }
     if (!den.is_one()) return std::nullopt;
-    return fixed_decimal(r.abs(), std::max(twos, fives));
+    return std::max(twos, fives);
 }
-
-} // namespace
 
 std::string fixed_decimal(const Rational& r, int places) {
     places = std::max(places, 0);

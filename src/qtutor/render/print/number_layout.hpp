@@ -29,14 +29,18 @@ struct NumberLayout {
     Integer denominator_radicand = 1; // > 1: the root stays below, 1/√7 and 2/(3√6)
 };
 
-// The textbook layout of n: reduced fractions with the sign in front, roots by
-// descending radicand after the rational part, a positive term first where one
-// exists. Approximate values get options.decimals places (degree_decimals when
-// in_degrees, where exact terminating fractions print as decimals too: 22.5).
 // The digits of r ≥ 0 to `places` decimals, rounded half up: 1/8 to 2 places is "0.13",
 // 0.50 read from a student stays "0.50". Exact for any size of r.
 std::string fixed_decimal(const Rational& r, int places);
 
+// The places r needs as a decimal when its denominator has no prime but 2 and 5
+// (45/2 → 1, 3/8 → 3); otherwise nothing.
+std::optional<int> terminating_decimal_places(const Rational& r);
+
+// The textbook layout of n: reduced fractions with the sign in front, roots by
+// descending radicand after the rational part, a positive term first where one
+// exists. Approximate values get options.decimals places (degree_decimals when
+// in_degrees, where exact terminating fractions print as decimals too: 22.5).
 NumberLayout layout_number(const Number& n, NumberForm form, const PrintOptions& options, bool in_degrees);
 
 // n's value when it is an exact integer that fits 64 bits (the
