@@ -191,7 +191,7 @@ BENCHMARK_CAPTURE(BM_SheetDocument, worksheet_tex, false, DocumentFormat::Latex)
 BENCHMARK_CAPTURE(BM_SheetDocument, answer_key_tex, true, DocumentFormat::Latex);
 
 void BM_AnswerKeyJson(benchmark::State& state) {
-    const SheetInfo info{SheetHeader{"Homework 7", "", "", "", 1}, 1, "medium", {"product"}, 2};
+    const SheetInfo info{SheetHeader{"Homework 7", "", "", ""}, 1, "medium", {"product"}, 2};
     std::size_t bytes = 0;
     for (auto _ : state) {
         std::ostringstream out;
@@ -209,7 +209,7 @@ BENCHMARK(BM_AnswerKeyJson);
 void BM_SheetJob(benchmark::State& state, SheetThreads threads) {
     SheetJobOptions options;
     options.sections = bench_sections();
-    options.header = SheetHeader{"Homework 7", "", "", "", 1};
+    options.header = SheetHeader{"Homework 7", "", "", ""};
     options.threads = threads;
     const std::vector<Student> roster{{"s0001", "Ana García"}};
     for (auto _ : state) {

@@ -36,6 +36,7 @@ gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
 # The core tests that draw exercises, from the real content/sections.json as the
 # program reads it (the catalog library), not from a copy kept by hand.
 set(QTUTOR_TEST_CORE_CONTENT_SOURCES
+  core/test_exercise_points.cpp
   core/test_generators.cpp
   core/test_mistakes.cpp
   core/test_practice_session.cpp

@@ -180,6 +180,14 @@ TEST(ContentCatalog, BadContentIsRejectedPrecisely) {
     expect_rejected([](auto& j) { j["difficulties"]["easy"]["perfect_square_norm"][0] = "dot"; },
                     "only length, normalize and inverse can ask for a perfect-square N(q)");
     expect_rejected([](auto& j) { j["difficulties"].erase("hard"); }, "difficulties: missing key \"hard\"");
+    expect_rejected([](auto& j) { j["sections"][7]["exercises"][0]["points"] = 6; },
+                    "sections[7].exercises[0].points: a product answer is checked in 4 shares, so its points must be a multiple of 4");
+    expect_rejected([](auto& j) { j["sections"][0]["exercises"][0]["points"] = 4; },
+                    "sections[0].exercises[0].points: a parts answer is checked in 6 shares");
+    expect_rejected([](auto& j) { j["sections"][1]["exercises"][0]["points"] = 0; },
+                    "sections[1].exercises[0].points: 0 is outside [1, 100]");
+    expect_rejected([](auto& j) { j["sections"][1]["exercises"][0].erase("points"); },
+                    "sections[1].exercises[0]: missing key \"points\"");
     EXPECT_THROW(parse_sections_content("{ not json"), std::logic_error);
 }
 

@@ -289,7 +289,9 @@ TEST(GradeCommand, TheReadmeExampleGivesWhatTheReadmeShows) {
                      "qtutor: 1 of 12 row(s) of " + answers.string() + " could not be used (see the warnings above)\n");
     const Table table = parse_csv(read_text(folder / "grades.csv"));
     EXPECT_EQ(row_of(table, "s01", "product-1")[7], "product.order");
-    EXPECT_EQ(row_of(table, "s01", "TOTAL")[8], "2.25 of 3 points");
+    // Each kind's own points: a product 8, a norm 2, a rotation quaternion 8.
+    EXPECT_EQ(row_of(table, "s01", "product-1")[6], "2");
+    EXPECT_EQ(row_of(table, "s01", "TOTAL")[8], "12 of 18 points");
     EXPECT_EQ(row_of(table, "s02", "norm-1")[7], "norm.is_length");
     EXPECT_EQ(row_of(table, "s03", "product-1")[4], "invalid");
     EXPECT_EQ(row_of(table, "s03", "rotation-1")[4], "unanswered");
@@ -297,7 +299,7 @@ TEST(GradeCommand, TheReadmeExampleGivesWhatTheReadmeShows) {
     const std::string report = read_text(folder / "report.md");
     EXPECT_CONTAINS(report, "| product-1 | product | 2 | 4 | 4 | 50% | Product in the wrong order (product.order) ×1 |\n");
     EXPECT_CONTAINS(report, "| rotation-1 | rotation | 2 | 3 | 4 | 50% | θ instead of θ/2 (rotation.full\\_angle) ×1 |\n");
-    EXPECT_CONTAINS(report, "| s02 | Wei Chen | 2 | 3 | 3 of 3 |\n");
+    EXPECT_CONTAINS(report, "| s02 | Wei Chen | 16 | 18 | 3 of 3 |\n");
     // The check the README shows: Ana's product in the wrong order.
     const auto check = run_process(QTUTOR_BINARY, {"check", "--key", key.string(), "--student", "s01", "--item", "product-1",
                                                    "--answer", "[-38, 58, -113, -69]"});

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -109,7 +110,7 @@ TEST(SheetCommand, WritesWhatTheSheetJobMakes) {
     options.sections = qtutor::resolve_sections({"norm", "rotate"}, qtutor::generator_spec());
     options.count_per_section = 1;
     options.seed = 5;
-    options.header = qtutor::SheetHeader{"Quaternions: homework", "Ünï", "", "", 1};
+    options.header = qtutor::SheetHeader{"Quaternions: homework", "Ünï", "", ""};
     qtutor::MemorySheetSink sink;
     // 2 students × (2 documents + 1 picture) + the key
     EXPECT_EQ(qtutor::run_sheet_job({{"s1", "Ana"}, {"s2", "Wei"}}, options, sink), 7U);
@@ -268,4 +269,53 @@ TEST(SheetCommand, BadOptionsAreOneLine) {
         EXPECT_TRUE(r.err.starts_with("qtutor: error: ")) << r.err;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     }
+}
+
+// --points sets the worth of exercises by kind or section over the kinds' own;
+// the worksheet, its total, the key and the Moodle bank say the same.
+TEST(SheetCommand, PointsByKindAndSectionReachEveryFormat) {
+    const fs::path out = fresh_folder("points");
+    ASSERT_EQ(sheet({"--out", out.string(), "--formats", "md,json,moodle", "--seed", "4", "--sections",
+                     "norm,product,rotate", "--count", "1", "--points", "3,product=12,rotate=6"})
+                  .status,
+              0);
+    const std::string md = read_file(out / "worksheet.md");
+    EXPECT_NE(md.find("**Exercise 1** (3 points). "), std::string::npos) << md;  // norm: the number for every exercise
+    EXPECT_NE(md.find("**Exercise 2** (12 points). "), std::string::npos) << md; // product
+    EXPECT_NE(md.find("**Exercise 3** (6 points). "), std::string::npos) << md;  // rotate
+    EXPECT_NE(md.find(" / 21\n"), std::string::npos) << md;
+    const json key = json::parse(read_file(out / "answer-key.json"));
+    std::vector<int> points;
+    for (const json& item : key.at("variants")[0].at("items")) points.push_back(item.at("points").get<int>());
+    EXPECT_EQ(points, (std::vector<int>{3, 12, 6}));
+    const std::string moodle = read_file(out / "moodle.xml");
+    EXPECT_NE(moodle.find("<defaultgrade>3</defaultgrade>"), std::string::npos);
+    EXPECT_NE(moodle.find("{3:NUMERICAL:"), std::string::npos);  // product: 12 over 4 boxes
+    EXPECT_NE(moodle.find("{2:NUMERICAL:"), std::string::npos);  // rotate: 6 over 3 boxes
+
+    // Without --points, each kind's own: a norm 2, a product 8, a rotated vector 9.
+    const fs::path plain = fresh_folder("points-default");
+    ASSERT_EQ(sheet({"--out", plain.string(), "--formats", "md", "--seed", "4", "--sections", "norm,product,rotate",
+                     "--count", "1"})
+                  .status,
+              0);
+    EXPECT_NE(read_file(plain / "worksheet.md").find(" / 19\n"), std::string::npos);
+}
+
+TEST(SheetCommand, PointsTheMoodleBankCannotSplitAreOneLineAndNothingIsWritten) {
+    const fs::path out = fresh_folder("points-bad");
+    for (const auto& [points, formats, message] : std::vector<std::tuple<std::string, std::string, std::string>>{
+             {"product=6", "md,moodle",
+              "qtutor: error: --points: a product exercise worth 6 does not split into whole points over the 4 answer "
+              "boxes of its Moodle question; give it a multiple of 4\n"},
+             {"nrom=2", "md", "qtutor: error: --points: unknown section 'nrom'; valid: "},
+             {"product=0", "md", "qtutor: error: --points: 0 in 'product=0' is outside 1 to 100\n"}}) {
+        const auto r = sheet({"--out", out.string(), "--formats", formats, "--sections", "norm,product", "--points", points});
+        EXPECT_EQ(r.status, 2) << points;
+        EXPECT_EQ(r.err.substr(0, message.size()), message) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_FALSE(fs::exists(out)) << points;
+    }
+    // Without the Moodle bank, any whole number will do.
+    EXPECT_EQ(sheet({"--out", out.string(), "--formats", "md", "--sections", "norm,product", "--points", "product=6"}).status, 0);
 }

@@ -26,6 +26,6 @@ inline SheetVariant make_variant(Difficulty difficulty, std::uint64_t seed, int 
                         solved_exercises(resolve_sections(sections, spec), count_per_section, difficulty, spec, seed)};
 }
 
-inline SheetHeader sample_header() { return SheetHeader{"Quaternions: homework 3", "Springfield High", "Math 101", "2024-05-01", 2}; }
+inline SheetHeader sample_header() { return SheetHeader{"Quaternions: homework 3", "Springfield High", "Math 101", "2024-05-01"}; }
 
 } // namespace qtutor::testing

@@ -256,13 +256,16 @@ TEST(HtmlDocuments, WorksheetHasRoomToWorkAndNoSolutions) {
     EXPECT_NE(markup.find("<p class=\"header-line\">Springfield High \u2014 Math 101 \u2014 2024-05-01</p>"), std::string::npos);
     EXPECT_NE(markup.find("Name: <span class=\"filled\">Ada Lovelace</span>"), std::string::npos);
     EXPECT_NE(markup.find("Student ID: <span class=\"filled\">s-17</span>"), std::string::npos);
-    EXPECT_NE(markup.find("/ " + std::to_string(2 * variant.items.size()) + "</span>"), std::string::npos);
+    int total = 0;
+    for (const auto& item : variant.items) total += item.points;
+    EXPECT_NE(markup.find("/ " + std::to_string(total) + "</span>"), std::string::npos);
     EXPECT_EQ(count_of(markup, "<div class=\"work\" style=\"--lines: "), variant.items.size());
     EXPECT_EQ(markup.find("class=\"steps\""), std::string::npos);
     EXPECT_EQ(markup.find("Answer:"), std::string::npos);
     EXPECT_EQ(markup.find('$'), std::string::npos);
     for (std::size_t i = 0; i < variant.items.size(); ++i) {
-        EXPECT_NE(markup.find("<h3>Exercise " + std::to_string(i + 1) + " <span class=\"points\">(2 points)</span></h3>"),
+        const std::string points = std::to_string(variant.items[i].points);
+        EXPECT_NE(markup.find("<h3>Exercise " + std::to_string(i + 1) + " <span class=\"points\">(" + points + " points)</span></h3>"),
                   std::string::npos);
     }
 }

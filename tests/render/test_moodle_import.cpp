@@ -157,6 +157,48 @@ TEST(MoodleImport, EveryGapHoldsTheKeysValueAndToleranceAndEveryBoxHasOneWidth) 
     EXPECT_GT(widths_without_filler.size(), 2u);
 }
 
+// The mark Moodle stores for each question is the exercise's points in the key
+// (each kind's own, and the teacher's --points), and each box's share of it is
+// the checker's weight of its component, so Moodle's score is the checker's.
+TEST(MoodleImport, EachQuestionsMarkIsTheKeysPoints) {
+    std::set<int> marks;
+    for (const Difficulty difficulty : {Difficulty::Easy, Difficulty::Hard}) {
+        std::vector<SheetVariant> variants{make_variant(difficulty, 31, 2, Student{"s01", "Ana"})};
+        // A teacher's points: three times each kind's own.
+        SheetVariant tripled = make_variant(difficulty, 32, 1, Student{"s02", "Wei"});
+        for (SolvedExercise& item : tripled.items) item.points *= 3;
+        variants.push_back(std::move(tripled));
+        std::ostringstream key_text;
+        AnswerKeyWriter key(key_text, SheetInfo{sample_header(), 31, std::string(difficulty_name(difficulty)), {"all"}, 2});
+        for (const SheetVariant& v : variants) key.add(v);
+        key.finish();
+        const nlohmann::json key_json = nlohmann::json::parse(key_text.str());
+        const auto quiz = import(write_moodle_bank(sample_header(), variants));
+        const auto qs = questions(quiz);
+        std::size_t i = 0;
+        for (std::size_t v = 0; v < variants.size(); ++v) {
+            for (const nlohmann::json& item : key_json.at("variants")[v].at("items")) {
+                const moodle::Element& q = *qs.at(i++);
+                const std::string name = moodle::import_text(*q.child("name"));
+                const int points = item.at("points").get<int>();
+                EXPECT_EQ(moodle::question_default_mark(q), points) << name;
+                marks.insert(points);
+                if (q.attribute("type") != "cloze") continue;
+                const AnswerShape shape = kind_info(*kind_from_name(item.at("kind").get<std::string>())).answer;
+                const auto gaps = moodle::extract_cloze(moodle::import_text(*q.child("questiontext")));
+                ASSERT_EQ(gaps.size(), answer_value_count(shape)) << name;
+                for (std::size_t k = 0; k < gaps.size(); ++k) {
+                    const double weight = shape == AnswerShape::Parts ? (k == 0 ? 0.5 : 1.0 / 6) : 1.0 / static_cast<double>(gaps.size());
+                    EXPECT_DOUBLE_EQ(std::stod(gaps[k].defaultmark), weight * points) << name << " box " << k;
+                }
+            }
+        }
+        EXPECT_EQ(i, qs.size());
+    }
+    // Not one number for all: a norm is worth less than a rotated vector.
+    EXPECT_GT(marks.size(), 4u);
+}
+
 TEST(MoodleImport, TheFillerIsTheLongestTextMoodleCanStore) {
     // PHP's string of a float (precision 14) is at most 20 characters below 1e100,
     // so no right answer's box is wider than the filler's.

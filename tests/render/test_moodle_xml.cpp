@@ -159,7 +159,8 @@ TEST(MoodleXml, IsWellFormedWithTheElementsEachQuestionTypeNeeds) {
         EXPECT_EQ(std::string(q.child_value("hidden")), "0");
         EXPECT_FALSE(std::string(q.child_value("penalty")).empty());
         if (type == "numerical") {
-            EXPECT_EQ(std::string(q.child_value("defaultgrade")), "2") << "the header's points";
+            // The exercise's points (MoodleImport.EachQuestionsMarkIsTheKeysPoints checks the value).
+            EXPECT_GT(q.child("defaultgrade").text().as_int(0), 0) << name;
             int full = 0;
             for (const auto& a : q.children("answer")) {
                 const int fraction = a.attribute("fraction").as_int(-1);
@@ -247,9 +248,12 @@ TEST(MoodleXml, NumericalAnswersAndClozeGapsHoldTheSolvedValuesWithTheCheckersTo
                     const auto gaps = gaps_of(text_of(q.child("questiontext")));
                     ASSERT_EQ(gaps.size(), expected.size()) << name;
                     for (std::size_t k = 0; k < gaps.size(); ++k) {
-                        // The checker's weights: parts count the real part 1/2, each vector component 1/6.
+                        // The checker's weights of the exercise's points: parts count the real part 1/2,
+                        // each vector component 1/6; the others each component alike.
                         const bool parts_real = solution.answer.shape == AnswerShape::Parts && k == 0;
-                        EXPECT_EQ(gaps[k].weight, parts_real ? 3 : 1) << name;
+                        const int share = solution.answer.shape == AnswerShape::Parts ? (parts_real ? 3 : 1) : 1;
+                        const int unit = solution.answer.shape == AnswerShape::Parts ? 6 : static_cast<int>(gaps.size());
+                        EXPECT_EQ(gaps[k].weight, item.points / unit * share) << name;
                         values.push_back(gaps[k].value);
                         tolerances.push_back(gaps[k].tolerance);
                     }

@@ -103,9 +103,12 @@ TEST(SheetDocuments, MarkdownWorksheetHasHeaderLinesAndNumberedExercises) {
     const std::string md = render_worksheet(sample_header(), variant, DocumentFormat::Markdown, templates);
 
     EXPECT_TRUE(md.starts_with("# Quaternions: homework 3\n\nSpringfield High \u2014 Math 101 \u2014 2024-05-01\n\n")) << md.substr(0, 200);
-    EXPECT_NE(md.find("Name: Ada Lovelace\\\nStudent ID: s-17\\\nScore: \\_\\_\\_\\_\\_\\_ / 56\n"), std::string::npos);
+    // Each kind's points from content/sections.json; the score line adds them up (2 of each kind, 14 sections).
+    EXPECT_NE(md.find("Name: Ada Lovelace\\\nStudent ID: s-17\\\nScore: \\_\\_\\_\\_\\_\\_ / 158\n"), std::string::npos);
     for (std::size_t i = 1; i <= n; ++i) {
-        EXPECT_EQ(count_of(md, "**Exercise " + std::to_string(i) + "** (2 points). "), 1U) << i;
+        const Kind kind = variant.items[i - 1].exercise.problem.kind;
+        const int points = generator_spec().section_of(kind)->find_kind(kind)->points;
+        EXPECT_EQ(count_of(md, "**Exercise " + std::to_string(i) + "** (" + std::to_string(points) + " points). "), 1U) << i;
     }
     EXPECT_EQ(count_of(md, "**Exercise "), n);
     // Grouped by section, with the chapter's number, title and rule.
@@ -124,8 +127,8 @@ TEST(SheetDocuments, WorksheetWithoutStudentHasBlankLines) {
     header.school.clear();
     header.course.clear();
     header.date.clear();
-    header.points_per_exercise = 1;
-    const SheetVariant variant = make_variant(Difficulty::Easy, 5, 1, std::nullopt, {"norm"});
+    SheetVariant variant = make_variant(Difficulty::Easy, 5, 1, std::nullopt, {"norm"});
+    variant.items.at(0).points = 1;
     const std::string md = render_worksheet(header, variant, DocumentFormat::Markdown, templates);
     EXPECT_TRUE(md.starts_with("# Quaternions: homework 3\n\nName: \\_\\_")) << md;
     EXPECT_NE(md.find("Score: \\_\\_\\_\\_\\_\\_ / 1\n"), std::string::npos) << md;
@@ -142,7 +145,7 @@ TEST(SheetDocuments, AnswerKeysHoldEveryWorkedSolution) {
     const std::string md = render_answer_key(sample_header(), variant, DocumentFormat::Markdown, templates);
     const std::string tex = render_answer_key(sample_header(), variant, DocumentFormat::Latex, templates);
     EXPECT_NE(md.find("# Quaternions: homework 3 \u2014 answer key\n"), std::string::npos);
-    EXPECT_NE(md.find("Student: Grace (s-2)\\\nTotal: 28 points. Variant seed: 9.\n"), std::string::npos) << md.substr(0, 300);
+    EXPECT_NE(md.find("Student: Grace (s-2)\\\nTotal: 80 points. Variant seed: 9.\n"), std::string::npos) << md.substr(0, 300);
     for (const auto& item : variant.items) {
         SCOPED_TRACE(item.exercise.id);
         // The steps of `qtutor solve`, without the title that the prompt replaces.

@@ -279,6 +279,16 @@ int utf8_length(const std::string& s) {
 }
 } // namespace
 
+double question_default_mark(const Element& question) {
+    if (question.attribute("type") == "cloze") {
+        double sum = 0;
+        for (const Gap& gap : extract_cloze(import_text(*question.child("questiontext")))) sum += std::stod(gap.defaultmark);
+        return sum;
+    }
+    const Element* grade = question.child("defaultgrade");
+    return grade == nullptr ? 1.0 : std::stod(php_trim(grade->text));
+}
+
 int box_size(const Gap& gap) {
     int size = std::max(1, utf8_length(php_trim("")) + 1);
     for (const auto& a : gap.alternatives) {

@@ -61,6 +61,12 @@ struct Gap {
 // run by PCRE2, the engine of PHP's preg_match.
 std::vector<Gap> extract_cloze(std::string_view questiontext);
 
+// The default mark Moodle gives an imported question: for a cloze question the
+// sum of its gaps' marks (qformat_xml::import_multianswer keeps the one
+// qtype_multianswer_extract_question adds up and reads no <defaultgrade>); for
+// any other, import_headers' <defaultgrade>, 1 when it is absent.
+double question_default_mark(const Element& question);
+
 // A NUMERICAL answer's text as Moodle stores it: qtype_numerical::save_question_options
 // sets answer to apply_unit() of it, a float, and the database layer writes a
 // float into a text column as "$value" (normalise_value): php_float_string.

@@ -272,14 +272,18 @@ SectionSpec parse_section(const Json& object, const std::string& path,
     const Json& exercises = array_at(object, "exercises", path, false);
     for (std::size_t i = 0; i < exercises.size(); ++i) {
         const std::string epath = path + ".exercises[" + std::to_string(i) + "]";
-        check_keys(exercises[i], epath, {"kind", "prompts"});
+        check_keys(exercises[i], epath, {"kind", "points", "prompts"});
         const std::string name = text_at(exercises[i], "kind", epath);
         const auto kind = kind_from_name(name);
         if (!kind) bad(epath + ".kind", "unknown kind \"" + name + "\"");
         for (const auto& [other, unused] : prompts) {
             if (other == *kind) bad(epath + ".kind", "kind \"" + name + "\" is already in another section");
         }
-        KindSpec kind_spec{*kind, {}};
+        KindSpec kind_spec{*kind, {}, static_cast<int>(integer_at(exercises[i], "points", epath, 1, 100))};
+        if (const int unit = component_points_unit(kind_info(*kind).answer); kind_spec.points % unit != 0) {
+            bad(epath + ".points", "a " + name + " answer is checked in " + std::to_string(unit) +
+                                       " shares, so its points must be a multiple of " + std::to_string(unit));
+        }
         std::vector<std::string> texts;
         const Json& list = array_at(exercises[i], "prompts", epath, false);
         for (std::size_t p = 0; p < list.size(); ++p) {

@@ -14,6 +14,7 @@
 #include "qtutor/cli/roster.hpp"
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/generate/exercise_points.hpp"
 #include "qtutor/render/sheet/sheet_job.hpp"
 
 namespace qtutor::cli {
@@ -82,7 +83,10 @@ void setup_sheet(CLI::App& app, int* status) {
     sheet->add_option("--school", options->school, "School, printed in the header");
     sheet->add_option("--course", options->course, "Course, printed in the header");
     sheet->add_option("--date", options->date, "Date, printed in the header");
-    sheet->add_option("--points", options->points, "Points per exercise")->check(CLI::Range(1, 100))->capture_default_str();
+    sheet->add_option("--points", options->points,
+                      "Points: N for every exercise, or KIND=N / SECTION=N, comma-separated "
+                      "(default: each kind's own, from 2 for a norm to 9 for a rotated vector)")
+        ->delimiter(',');
     sheet->add_option("--students", options->students, "Roster CSV with columns id,name: one variant per student");
     sheet->add_option("--formats", options->formats, "Output formats: md, tex, pdf, json, html, moodle")
         ->delimiter(',')
@@ -117,7 +121,8 @@ int run_sheet(const SheetOptions& options) {
     }
     const std::vector<Student> roster = options.students.empty() ? std::vector<Student>{} : read_roster(options.students);
     job.roster_name = options.students;
-    job.header = SheetHeader{options.title, options.school, options.course, options.date, options.points};
+    job.header = SheetHeader{options.title, options.school, options.course, options.date};
+    job.points = parse_points(options.points, generator_spec());
     job.header.pictures = !options.no_pictures;
     job.print.rationalize = options.rationalize;
 

@@ -18,7 +18,7 @@ struct SheetOptions {
     std::string school;
     std::string course;
     std::string date;
-    int points = 1;
+    std::vector<std::string> points; // --points entries: "3", "product=8"
     std::string students; // roster CSV; empty for one anonymous sheet
     std::vector<std::string> formats{"md", "tex", "json"};
     std::string out = "sheet";

@@ -64,6 +64,7 @@ set(QTUTOR_CORE_GENERATE_SOURCES
   generate/draw_context.cpp
   generate/rotation_generators.cpp
   generate/section_selection.cpp
+  generate/exercise_points.cpp
   generate/solved_exercises.cpp
 )
 

@@ -39,8 +39,8 @@ std::string component_name(AnswerShape shape, std::size_t i) {
 }
 
 double weight(AnswerShape shape, std::size_t i) {
-    if (shape == AnswerShape::Parts) return i == 0 ? 0.5 : 1.0 / 6.0;
-    return 1.0 / static_cast<double>(answer_value_count(shape));
+    const int unit = component_points_unit(shape);
+    return static_cast<double>(component_points(shape, i, unit)) / unit;
 }
 
 // How one written value compares with one target value.

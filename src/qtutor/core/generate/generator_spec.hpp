@@ -32,6 +32,9 @@ enum class OperandForm { Standard, AxisAngle };
 struct KindSpec {
     Kind kind = Kind::Parts;
     std::vector<OperandForm> prompt_forms{};
+    // What an exercise of the kind is worth on a sheet unless the teacher says
+    // otherwise: the work it asks for, a multiple of component_points_unit.
+    int points = 1;
 
     // How many prompt wordings the kind has.
     int prompt_count() const { return static_cast<int>(prompt_forms.size()); }

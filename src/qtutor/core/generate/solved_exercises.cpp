@@ -12,7 +12,8 @@ std::vector<SolvedExercise> solved_exercises(const std::vector<std::string>& sec
     solved.reserve(exercises.size());
     for (auto& exercise : exercises) {
         Solution solution = solve(exercise.problem);
-        solved.push_back({std::move(exercise), std::move(solution)});
+        const Kind kind = exercise.problem.kind;
+        solved.push_back({std::move(exercise), std::move(solution), spec.section_of(kind)->find_kind(kind)->points});
     }
     return solved;
 }

@@ -14,6 +14,7 @@ namespace qtutor {
 struct SolvedExercise {
     Exercise exercise;
     Solution solution;
+    int points = 1; // its worth on the sheet: its kind's default, or the teacher's (PointsRule)
 };
 
 // The exercises generate_exercises makes from these arguments, each with the

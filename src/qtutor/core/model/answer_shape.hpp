@@ -27,4 +27,21 @@ constexpr std::size_t answer_value_count(AnswerShape shape) {
     return 0;
 }
 
+// The fewest whole points an answer of the shape splits into its components as
+// the checker weighs them (each alike, except parts: the real part half, each
+// vector component a sixth): 1, 1, 4, 3, 9, 6. An exercise's points are a
+// multiple of it, so that each component, and each box of the Moodle bank, is
+// worth whole points.
+constexpr int component_points_unit(AnswerShape shape) {
+    return shape == AnswerShape::Parts ? 6 : static_cast<int>(answer_value_count(shape));
+}
+
+// The whole points of component i when the answer is worth `points` (a multiple
+// of component_points_unit): parts' real part is 3 of every 6.
+constexpr int component_points(AnswerShape shape, std::size_t i, int points) {
+    const int unit = component_points_unit(shape);
+    const int share = shape == AnswerShape::Parts && i == 0 ? 3 : 1;
+    return points / unit * share;
+}
+
 } // namespace qtutor

@@ -81,7 +81,7 @@ std::vector<std::string> solve_operands(const Problem& problem) {
     return out;
 }
 
-json answer_key_item(const SolvedExercise& item, int number, const PrintOptions& options, int points) {
+json answer_key_item(const SolvedExercise& item, int number, const PrintOptions& options) {
     const Exercise& exercise = item.exercise;
     // Its members are moved into the item, not copied: the steps are most of a key.
     json solution = solution_json(item.solution, options);
@@ -93,7 +93,7 @@ json answer_key_item(const SolvedExercise& item, int number, const PrintOptions&
     out["number"] = number;
     out["section"] = item_section(exercise);
     out["kind"] = std::string(kind_info(exercise.problem.kind).name);
-    out["points"] = points;
+    out["points"] = item.points;
     out["title"] = std::move(solution.at("title"));
     out["parameters"] = {{"operand_names", std::move(operand_list)},
                          {"operands", solve_operands(exercise.problem)},
@@ -110,7 +110,7 @@ json answer_key_item(const SolvedExercise& item, int number, const PrintOptions&
 }
 
 AnswerKeyWriter::AnswerKeyWriter(std::ostream& out, const SheetInfo& info, const PrintOptions& options)
-    : m_out(out), m_options(options), m_points(info.header.points_per_exercise) {
+    : m_out(out), m_options(options) {
     // Written field by field, in this order, so that the variants can follow one by one.
     const std::vector<std::pair<std::string, json>> fields{
         {"schema", "qtutor-answer-key"},
@@ -120,7 +120,6 @@ AnswerKeyWriter::AnswerKeyWriter(std::ostream& out, const SheetInfo& info, const
         {"school", info.header.school},
         {"course", info.header.course},
         {"date", info.header.date},
-        {"points_per_exercise", info.header.points_per_exercise},
         // 64-bit seeds do not fit a JSON reader's doubles.
         {"seed", std::to_string(info.seed)},
         {"difficulty", info.difficulty},
@@ -142,7 +141,7 @@ void AnswerKeyWriter::add(const SheetVariant& variant) {
             ", \"items\": [";
     int number = 0;
     for (const auto& item : variant.items) {
-        text += (number == 0 ? "\n      " : ",\n      ") + dump(answer_key_item(item, number + 1, m_options, m_points));
+        text += (number == 0 ? "\n      " : ",\n      ") + dump(answer_key_item(item, number + 1, m_options));
         ++number;
     }
     text += number == 0 ? "]}" : "\n    ]}";

@@ -43,7 +43,6 @@ public:
 private:
     std::ostream& m_out;
     PrintOptions m_options;
-    int m_points;
     bool m_first = true;
     bool m_finished = false;
 };
@@ -53,7 +52,7 @@ private:
 // problem), prompt in three syntaxes, solution_json's answer, steps and notes,
 // and what a checker needs ("check": shape, components, tolerance,
 // accept_negated). Throws std::logic_error like solution_json.
-nlohmann::json answer_key_item(const SolvedExercise& item, int number, const PrintOptions& options = {}, int points = 1);
+nlohmann::json answer_key_item(const SolvedExercise& item, int number, const PrintOptions& options = {});
 
 // How the key's item for this solution wants answers checked (its "check"):
 // 3 significant figures; an absolute tolerance when an answer value is

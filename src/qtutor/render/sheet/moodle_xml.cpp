@@ -190,9 +190,13 @@ bool asks_stated_sign(const CheckPolicy& policy, AnswerShape shape) {
 
 // The answer line of a cloze question: the answer's names and brackets as the
 // chapter writes them, a gap for each component.
-std::string cloze_answer(const Answer& answer, const CheckPolicy& policy, const MoodleHtml& html) {
+std::string cloze_answer(const Answer& answer, int points, const CheckPolicy& policy, const MoodleHtml& html) {
     const std::vector<Number> v = asks_stated_sign(policy, answer.shape) ? in_stated_sign(answer.values) : answer.values;
-    auto g = [&](std::size_t i, int weight = 1) { return gap(weight, v.at(i), policy); };
+    if (points % component_points_unit(answer.shape) != 0) {
+        throw std::logic_error("cloze_answer: points that do not split into whole points for each box");
+    }
+    // Each box worth its component's share of the points, so Moodle's mark (the sum) is the sheet's.
+    auto g = [&](std::size_t i) { return gap(component_points(answer.shape, i, points), v.at(i), policy); };
     switch (answer.shape) {
     case AnswerShape::Quaternion:
         return "<p>" + label(left_side(answer.display), html) + "[ " + g(0) + " , " + g(1) + " , " + g(2) + " , " +
@@ -200,14 +204,13 @@ std::string cloze_answer(const Answer& answer, const CheckPolicy& policy, const 
     case AnswerShape::Vector:
         return "<p>" + label(left_side(answer.display), html) + "( " + g(0) + " , " + g(1) + " , " + g(2) + " )</p>\n";
     case AnswerShape::Parts: {
-        // The checker's weights: the real part 1/2, each vector component 1/6.
         Expr real_name;
         Expr vector_name;
         if (answer.display && answer.display->kind == ExprKind::List && answer.display->children.size() == 2) {
             real_name = left_side(answer.display->children[0]);
             vector_name = left_side(answer.display->children[1]);
         }
-        return "<p>Real part: " + label(real_name, html) + g(0, 3) + "</p>\n<p>Vector part: " +
+        return "<p>Real part: " + label(real_name, html) + g(0) + "</p>\n<p>Vector part: " +
                label(vector_name, html) + "( " + g(1) + " , " + g(2) + " , " + g(3) + " )</p>\n";
     }
     case AnswerShape::Matrix: {
@@ -370,13 +373,14 @@ void MoodleXmlWriter::add(const SheetVariant& variant) {
                              "(when \\(w = 0\\), the one whose first nonzero component is positive): if yours has "
                              "\\(w &lt; 0\\), negate all four components.</p>\n";
         }
-        if (!numerical) question_text += cloze_answer(solution.answer, policy, html);
+        if (!numerical) question_text += cloze_answer(solution.answer, item.points, policy, html);
 
         text += fmt::format("  <question type=\"{}\">\n", numerical ? "numerical" : "cloze");
         text += "    <name>\n      <text>" + xml_cdata(name) + "</text>\n    </name>\n";
         text += html_field("questiontext", question_text, "    ");
         text += html_field("generalfeedback", html.solution(solution), "    ");
-        if (numerical) text += fmt::format("    <defaultgrade>{}</defaultgrade>\n", m_header.points_per_exercise);
+        // A cloze question's mark is the sum of its boxes' (Moodle ignores defaultgrade there).
+        if (numerical) text += fmt::format("    <defaultgrade>{}</defaultgrade>\n", item.points);
         text += fmt::format("    <penalty>{}</penalty>\n    <hidden>0</hidden>\n", penalty);
         if (numerical) {
             text += numerical_answer(100, solution.answer.values.at(0), policy, "");

@@ -150,7 +150,7 @@ std::string math(const Expr& e, DocumentFormat format, const PrintOptions& optio
     return "$" + print(e, Syntax::Latex, latex) + "$";
 }
 
-json item_data(const SolvedExercise& item, int number, int points, Document document, DocumentFormat format,
+json item_data(const SolvedExercise& item, int number, Document document, DocumentFormat format,
                const PrintOptions& options) {
     const PromptSyntax syntax = format == DocumentFormat::Latex ? PromptSyntax::Latex
                                 : format == DocumentFormat::Html  ? PromptSyntax::Html
@@ -159,8 +159,8 @@ json item_data(const SolvedExercise& item, int number, int points, Document docu
     out["number"] = number;
     out["id"] = item.exercise.id;
     out["kind"] = std::string(kind_info(item.exercise.problem.kind).name);
-    out["points"] = points;
-    out["points_word"] = points_word(points);
+    out["points"] = item.points;
+    out["points_word"] = points_word(item.points);
     out["prompt"] = render_prompt(item.exercise, syntax, options);
     // Room to work: a line per step of the worked solution, within reason.
     out["work_lines"] = std::clamp(2 + step_count(item.solution.steps), 4, 14);
@@ -174,8 +174,7 @@ json item_data(const SolvedExercise& item, int number, int points, Document docu
 }
 
 // Consecutive items of one section form a group; numbers run across the sheet.
-json sections_data(const SheetVariant& variant, int points, Document document, DocumentFormat format,
-                   const PrintOptions& options) {
+json sections_data(const SheetVariant& variant, Document document, DocumentFormat format, const PrintOptions& options) {
     json sections = json::array();
     std::string current;
     int number = 0;
@@ -190,7 +189,7 @@ json sections_data(const SheetVariant& variant, int points, Document document, D
                                 {"items", json::array()}});
             current = slug;
         }
-        sections.back()["items"].push_back(item_data(item, ++number, points, document, format, options));
+        sections.back()["items"].push_back(item_data(item, ++number, document, format, options));
     }
     return sections;
 }
@@ -207,7 +206,6 @@ json header_data(const SheetHeader& header) {
     out["course"] = text_or_null(header.course);
     out["date"] = text_or_null(header.date);
     out["header_line"] = text_or_null(header_line);
-    out["points_per_exercise"] = header.points_per_exercise;
     return out;
 }
 
@@ -215,7 +213,8 @@ json header_data(const SheetHeader& header) {
 json variant_data(const SheetHeader& header, const SheetVariant& variant, Document document, DocumentFormat format,
                   const PrintOptions& options) {
     const int count = static_cast<int>(variant.items.size());
-    const int total = count * header.points_per_exercise;
+    int total = 0;
+    for (const SolvedExercise& item : variant.items) total += item.points;
     json out = header_data(header);
     out["has_student"] = variant.student.has_value();
     if (variant.student) {
@@ -224,11 +223,10 @@ json variant_data(const SheetHeader& header, const SheetVariant& variant, Docume
     }
     out["seed"] = std::to_string(variant.seed);
     out["exercise_count"] = count;
-    out["points_word"] = points_word(header.points_per_exercise);
     out["total_points"] = total;
     out["total_points_word"] = points_word(total);
     out["answer_key"] = document == Document::AnswerKey;
-    out["sections"] = sections_data(variant, header.points_per_exercise, document, format, options);
+    out["sections"] = sections_data(variant, document, format, options);
     out["has_pictures"] = false;
     if (document == Document::AnswerKey && header.pictures) add_item_pictures(out, variant, format);
     if (format == DocumentFormat::Html) {

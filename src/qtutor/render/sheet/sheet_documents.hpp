@@ -19,7 +19,6 @@ struct SheetHeader {
     std::string school;
     std::string course;
     std::string date;
-    int points_per_exercise = 1;
     bool pictures = true; // answer keys draw the rotation exercises (sheet_pictures.hpp)
 };
 

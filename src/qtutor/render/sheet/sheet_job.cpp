@@ -313,6 +313,15 @@ std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOpti
         throw std::invalid_argument("run_sheet_job: pdf needs compile_pdf");
     }
     const GeneratorSpec& spec = generator_spec();
+    if (options.formats.contains(SheetFormat::Moodle)) {
+        if (const auto kind_points = unsplittable_points(options.points, options.sections, spec)) {
+            const AnswerShape shape = kind_info(kind_points->first).answer;
+            throw Error(fmt::format("--points: a {} exercise worth {} does not split into whole points over the {} "
+                                    "answer boxes of its Moodle question; give it a multiple of {}",
+                                    kind_info(kind_points->first).name, kind_points->second, answer_value_count(shape),
+                                    component_points_unit(shape)));
+        }
+    }
     const std::vector<VariantPlan> plans = plan_variants(roster, options);
     std::vector<RowRun> runs;
     for (const FormatRow& row : format_rows) {
@@ -354,9 +363,10 @@ std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOpti
     if (progress) progress(0, plans.size(), "");
     std::size_t done = 0;
     for (const VariantPlan& plan : plans) {
-        const SheetVariant variant{
+        SheetVariant variant{
             plan.student, plan.seed,
             solved_exercises(options.sections, options.count_per_section, options.difficulty, spec, plan.seed)};
+        for (SolvedExercise& item : variant.items) item.points = options.points.points_for(item.exercise.problem.kind, item.points);
         make_variant(job, plan, variant, runs, sink);
         if (progress) progress(++done, plans.size(), plan.student ? plan.student->id : "sheet");
     }

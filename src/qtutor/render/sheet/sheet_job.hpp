@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "qtutor/core/generate/exercise_points.hpp"
 #include "qtutor/core/generate/generator_spec.hpp"
 #include "qtutor/render/print/expr_printer.hpp"
 #include "qtutor/render/sheet/sheet_documents.hpp"
@@ -48,6 +49,7 @@ struct SheetJobOptions {
     std::uint64_t seed = 1;
     Difficulty difficulty = Difficulty::Medium;
     SheetHeader header; // header.pictures: the answer keys draw the rotations
+    PointsRule points;  // over the kinds' defaults (content/sections.json)
     PrintOptions print;
     TemplateSet templates = TemplateSet::built_in();
     std::string roster_name; // names the roster in messages (its file)
