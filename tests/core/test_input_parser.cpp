@@ -353,6 +353,20 @@ TEST(ParseQuaternion, VectorPartErrors) {
     EXPECT_TRUE(quaternion_error("(1,2,3,4)", "write a quaternion in square brackets", 0));
 }
 
+// A scalar factor before a parenthesised quaternion multiplies the whole quotient
+// (i, j and k cannot be divided by); without units juxtaposition still binds tighter.
+TEST(ParseQuaternion, ScalarFactorBeforeAParenthesisedQuaternion) {
+    EXPECT_EQ(parse_quaternion("1/12(1 - i - j + k)"), quat(frac(1, 12), frac(-1, 12), frac(-1, 12), frac(1, 12)));
+    EXPECT_EQ(parse_quaternion("2(1+i)"), quat(2, 2, 0, 0));
+    EXPECT_EQ(parse_quaternion("(1+i)/2"), quat(frac(1, 2), frac(1, 2), 0, 0));
+    EXPECT_EQ(parse_quaternion("-1/2(1+i)"), quat(frac(-1, 2), frac(-1, 2), 0, 0));
+    EXPECT_EQ(parse_quaternion("1/2(1+1)(1+i)"), quat(frac(1, 4), frac(1, 4), 0, 0));
+    EXPECT_EQ(parse_quaternion("1/2(1+i)(2)"), quat(1, 1, 0, 0));
+    EXPECT_EQ(parse_number("1/2(1+1)"), frac(1, 4));
+    EXPECT_TRUE(quaternion_error("1/(2i)", "cannot divide by i, j or k", 1));
+    EXPECT_TRUE(quaternion_error("1/2(1+i)(1+j)", "i, j and k can only be multiplied by numbers", 8));
+}
+
 TEST(ParseQuaternion, AlgebraicErrors) {
     EXPECT_TRUE(quaternion_error("", "empty input: expected a quaternion", 0));
     EXPECT_TRUE(quaternion_error("i + 2i", "the unit i appears more than once", 5));

@@ -226,12 +226,29 @@ Value ExpressionParser::chain() {
     return value;
 }
 
+// A product without operator binds tighter than / (1/2√3 = 1/(2√3)), except that
+// a factor with i, j or k, which cannot be divided by, ends the divisor and
+// multiplies the quotient: 1/12(1 − i − j + k) = (1/12)(1 − i − j + k), as
+// textbooks mean it. 1/(2i) still cannot be read.
 Value ExpressionParser::apply_operator(const Value& left) {
     const Token& op = advance();
-    const bool times = op.kind == TokenKind::Times;
     const std::size_t position = op.begin;
-    const Value right = juxtaposition();
-    return times ? multiply(left, right, position) : divide(left, right, position);
+    if (op.kind == TokenKind::Times) return multiply(left, juxtaposition(), position);
+    Value divisor = factor();
+    while (starts_implicit_factor()) {
+        const std::size_t at = peek().begin;
+        Value next = factor();
+        if (next.has_unit && !divisor.has_unit) {
+            Value quotient = multiply(divide(left, divisor, position), next, at);
+            while (starts_implicit_factor()) {
+                const std::size_t further = peek().begin;
+                quotient = multiply(quotient, factor(), further);
+            }
+            return quotient;
+        }
+        divisor = multiply(divisor, next, at);
+    }
+    return divide(left, divisor, position);
 }
 
 Value ExpressionParser::juxtaposition() {
