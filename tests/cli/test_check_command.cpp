@@ -254,6 +254,8 @@ TEST(CheckCommand, BadKeysAreOneLineAndExitStatus2) {
         {"edited-exact", replaced("\"exact\": [\"4\", \"3\"", "\"exact\": [\"4\", \"1/3\""), "variants[0].items[0].answer.exact[1]: the stored answer '1/3' differs from a fresh solve of the operands (3)"},
         {"deep", "{\"schema\": " + std::string(100000, '[') + std::string(100000, ']') + "}", "deep.json: schema[0][0]…: nested deeper than 64 levels"},
         {"shape", replaced("\"components\": 4", "\"components\": 3"), "variants[0].items[0].check.components: 3 does not fit the shape quaternion (4)"},
+        // Answers come from the operands and the kind: a negated product is wrong whatever the key says.
+        {"accept-negated", replaced("\"accept_negated\": false", "\"accept_negated\": true"), "variants[0].items[0].check.accept_negated: true differs from the kind product, which does not accept a negated answer: the key was edited"},
     };
     for (const auto& c : cases) {
         const fs::path key = write_text(folder / (c.name + ".json"), c.text);

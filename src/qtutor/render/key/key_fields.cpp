@@ -1,5 +1,7 @@
 #include "qtutor/render/key/key_fields.hpp"
 
+#include "qtutor/core/check/answer_checker.hpp"
+
 namespace qtutor::detail {
 
 namespace {
@@ -64,7 +66,15 @@ KeyItem read_item_fields(const ItemFields& f, json& item, json& stored_answer) {
         }
         k.policy.absolute_tolerance = a;
     }
+    // The checker takes it from the kind, as it re-derives the answer from the operands:
+    // a key that says otherwise was edited by hand.
     k.policy.accept_negated = f.boolean("check.accept_negated");
+    if (k.policy.accept_negated != default_check_policy(k.kind).accept_negated) {
+        f.fail("check.accept_negated", fmt::format("{} differs from the kind {}, which {} a negated answer: the key was "
+                                                   "edited or comes from another version of qtutor",
+                                                   k.policy.accept_negated, kind_name,
+                                                   k.policy.accept_negated ? "does not accept" : "accepts"));
+    }
 
     // Checked now for form; compared with a fresh solve when the variant is in scope.
     for (const auto& [path, leaf] : f.leaves("answer.value", shape)) {
