@@ -52,6 +52,7 @@ set(QTUTOR_TEST_RENDER_SOURCES
   render/test_printers.cpp
   render/test_render_solved.cpp
   render/test_solution_render.cpp
+  render/test_text_safety.cpp
 )
 add_executable(test_render ${QTUTOR_TEST_RENDER_SOURCES})
 target_include_directories(test_render PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
