@@ -125,6 +125,13 @@ TEST(AnswerReaderQuaternion, UnitsInAnyOrderWithImplicitCoefficients) {
     EXPECT_TRUE(reads("(1/2)i \u2212 0.5k", Q, {0, h, 0, -h}));
 }
 
+TEST(AnswerReaderQuaternion, AScalarFactorBeforeParenthesesMultipliesThem) {
+    const auto Q = AnswerShape::Quaternion;
+    EXPECT_TRUE(reads("1/12(1 − i − j + k)", Q, {frac(1, 12), frac(-1, 12), frac(-1, 12), frac(1, 12)}));
+    EXPECT_TRUE(reads("-1/2(1+i)", Q, {frac(-1, 2), frac(-1, 2), 0, 0}));
+    EXPECT_TRUE(reads("(1+i)/2", Q, {h, h, 0, 0}));
+}
+
 TEST(AnswerReaderQuaternion, LabelsBeforeTheLastEqualsSignAreSkipped) {
     const auto Q = AnswerShape::Quaternion;
     EXPECT_TRUE(reads("q = [1, 2, 3, 4]", Q, {1, 2, 3, 4}));
@@ -367,8 +374,17 @@ TEST(AnswerReaderInvalid, PartsNeedARealPartAndAVectorPart) {
 }
 
 TEST(AnswerReaderInvalid, DeepNestingIsRefusedNotOverflowed) {
-    EXPECT_TRUE(invalid(std::string(100000, '['), AnswerShape::Quaternion, "the expression is nested too deeply", 200));
-    EXPECT_TRUE(invalid(std::string(100000, '('), AnswerShape::Scalar, "the expression is nested too deeply", 199));
+    EXPECT_TRUE(invalid(std::string(10000, '['), AnswerShape::Quaternion, "the expression is nested too deeply", 200));
+    EXPECT_TRUE(invalid(std::string(10000, '('), AnswerShape::Scalar, "the expression is nested too deeply", 199));
+    // Longer than an answer may be: refused before it is read.
+    EXPECT_TRUE(invalid(std::string(100000, '['), AnswerShape::Quaternion, "the answer is longer than 10000 bytes", 10000));
+}
+
+TEST(AnswerReaderInvalid, AnAnswerLongerThanTheLimitIsNotRead) {
+    const std::string at_limit = "[4, 3, 4, 7" + std::string(max_answer_length - 12, ' ') + "]";
+    ASSERT_EQ(at_limit.size(), max_answer_length);
+    EXPECT_TRUE(reads(at_limit, AnswerShape::Quaternion, {4, 3, 4, 7}));
+    EXPECT_TRUE(invalid(" " + at_limit, AnswerShape::Quaternion, "the answer is longer than 10000 bytes", 10000));
 }
 
 TEST(AnswerReaderInvalid, NothingAStudentTypesThrows) {

@@ -460,7 +460,12 @@ std::string shape_description(AnswerShape shape) {
     return "an answer";
 }
 
-ReadAnswer read_answer(std::string_view text, AnswerShape expected) { return Reader(text, expected).run(); }
+ReadAnswer read_answer(std::string_view text, AnswerShape expected) {
+    if (text.size() > max_answer_length) {
+        return InvalidAnswer{"the answer is longer than " + std::to_string(max_answer_length) + " bytes", max_answer_length};
+    }
+    return Reader(text, expected).run();
+}
 
 ReadAnswer read_answer(std::string_view text, AnswerShape expected, std::span<const AnswerShape> also) {
     ReadAnswer result = read_answer(text, expected);

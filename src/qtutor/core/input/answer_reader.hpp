@@ -35,6 +35,10 @@ struct StudentAnswer {
     std::vector<Number> numbers() const;
 };
 
+// The most bytes one answer may have (check --answer, a cell of grade's answers, a
+// practice answer): ample for any answer, and reading costs memory in proportion.
+constexpr std::size_t max_answer_length = 10'000;
+
 // What cannot be read as an answer: a message saying what was expected and the
 // byte position in the text where reading stopped.
 struct InvalidAnswer {
