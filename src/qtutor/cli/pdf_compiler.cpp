@@ -7,7 +7,13 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+
 #include <fcntl.h>
+#include <poll.h>
+#include <sys/syscall.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,6 +29,13 @@ namespace qtutor::cli {
 namespace fs = std::filesystem;
 
 namespace {
+
+// "! Undefined control sequence." as "Undefined control sequence.".
+std::string_view trimmed_error(std::string_view line) {
+    line.remove_prefix(1);
+    while (!line.empty() && line.front() == ' ') line.remove_prefix(1);
+    return line;
+}
 
 // A folder of our own under the system's temporary folder, removed on scope exit.
 class TemporaryFolder {
@@ -44,14 +57,37 @@ private:
     fs::path m_path;
 };
 
-// The first "! ..." line of a pdflatex log, which says what went wrong.
+// The first "! ..." line of a pdflatex log, which says what went wrong, or nothing.
 std::string first_error(const fs::path& log) {
     std::ifstream in(log);
     std::string line;
     while (std::getline(in, line)) {
-        if (line.starts_with("! ")) return line.substr(2);
+        if (line.starts_with("!")) return std::string(trimmed_error(line));
     }
-    return "see the LaTeX log";
+    return "";
+}
+
+// Waits for the child until the deadline; false when it is still running then.
+// A pidfd wakes us when it ends; without one (old kernels), short polls.
+bool wait_until(pid_t pid, std::chrono::steady_clock::time_point deadline, int& status) {
+    const int pidfd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
+    for (;;) {
+        const pid_t done = ::waitpid(pid, &status, WNOHANG);
+        if (done == pid || (done < 0 && errno != EINTR)) break;
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        if (left.count() <= 0) {
+            if (pidfd >= 0) ::close(pidfd);
+            return false;
+        }
+        if (pidfd >= 0) {
+            pollfd p{pidfd, POLLIN, 0};
+            ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+        } else {
+            ::usleep(20'000);
+        }
+    }
+    if (pidfd >= 0) ::close(pidfd);
+    return true;
 }
 
 } // namespace
@@ -68,7 +104,7 @@ std::optional<fs::path> find_pdflatex() {
     return std::nullopt;
 }
 
-std::string compile_pdf(const fs::path& pdflatex, std::string_view latex, std::string_view file) {
+std::string compile_pdf(const fs::path& pdflatex, std::string_view latex, std::string_view file, const PdfLimits& limits) {
     const TemporaryFolder work;
     const fs::path source = work.path() / "document.tex";
     {
@@ -91,17 +127,42 @@ std::string compile_pdf(const fs::path& pdflatex, std::string_view latex, std::s
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&actions, 1, console.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    // A process group of its own, so that a timeout stops whatever pdflatex started too.
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
     pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, pdflatex.c_str(), &actions, nullptr, argv.data(), environ);
+    const int spawned = posix_spawn(&pid, pdflatex.c_str(), &actions, &attributes, argv.data(), environ);
+    posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
     if (spawned != 0) throw Error(fmt::format("cannot run {}", pdflatex.string()));
 
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    const bool finished = wait_until(pid, std::chrono::steady_clock::now() + limits.timeout, status);
+    if (!finished) {
+        ::kill(-pid, SIGKILL);
+        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        }
     }
     const fs::path produced = work.path() / "document.pdf";
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(produced)) {
-        throw Error(fmt::format("pdflatex failed on {}: {}", file, first_error(work.path() / "document.log")));
+    if (!finished || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(produced)) {
+        const fs::path log = work.path() / "document.log";
+        std::string cause = finished ? first_error(log) : "";
+        if (!finished) {
+            cause = fmt::format("stopped after {} s (a template that loops?)",
+                                std::chrono::duration_cast<std::chrono::seconds>(limits.timeout).count());
+        } else if (cause.empty()) {
+            cause = "no error line in its log";
+        }
+        std::string kept;
+        if (!limits.kept_log.empty() && fs::exists(log)) {
+            std::error_code ec;
+            fs::create_directories(limits.kept_log.parent_path(), ec);
+            fs::copy_file(log, limits.kept_log, fs::copy_options::overwrite_existing, ec);
+            kept = ec ? "" : fmt::format(" (log kept in {})", limits.kept_log.string());
+        }
+        throw Error(fmt::format("pdflatex failed on {}: {}{}", file, cause, kept));
     }
     std::ifstream in(produced, std::ios::binary);
     if (!in) throw Error(fmt::format("cannot read the PDF pdflatex wrote for {}", file));

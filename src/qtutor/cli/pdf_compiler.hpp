@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -10,9 +11,19 @@ namespace qtutor::cli {
 // pdflatex on the PATH, or nothing.
 std::optional<std::filesystem::path> find_pdflatex();
 
+struct PdfLimits {
+    // pdflatex and all it starts are killed after this long (a template can loop for ever).
+    std::chrono::milliseconds timeout{std::chrono::seconds(60)};
+    // Where a failed run's LaTeX log is kept (its folders made); empty: nowhere.
+    std::filesystem::path kept_log;
+};
+
 // Compiles the LaTeX text with pdflatex in a private temporary folder (shell
-// escape off, no interaction) and returns the PDF's bytes. Throws
-// qtutor::Error with pdflatex's first error line, naming the PDF by `file`, when it fails.
-std::string compile_pdf(const std::filesystem::path& pdflatex, std::string_view latex, std::string_view file);
+// escape off, no interaction, in a process group of its own) and returns the
+// PDF's bytes. Throws qtutor::Error naming the PDF by `file`, with pdflatex's
+// first error line (its first line starting with '!') or the time limit, and the
+// kept log, when it fails.
+std::string compile_pdf(const std::filesystem::path& pdflatex, std::string_view latex, std::string_view file,
+                        const PdfLimits& limits = {});
 
 } // namespace qtutor::cli
