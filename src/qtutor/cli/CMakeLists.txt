@@ -5,6 +5,7 @@ set(QTUTOR_CLI_SOURCES
   csv_rows.cpp
   error_report.cpp
   grade_command.cpp
+  input_text.cpp
   line_reader.cpp
   output_files.cpp
   pdf_compiler.cpp

@@ -6,10 +6,13 @@
 #include <fmt/format.h>
 
 #include "qtutor/cli/error_report.hpp"
+#include "qtutor/cli/input_text.hpp"
 #include "qtutor/core/check/answer_checker.hpp"
 #include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/input/answer_reader.hpp"
 #include "qtutor/render/key/answer_key_reader.hpp"
 #include "qtutor/render/report/check_report.hpp"
+#include "qtutor/render/text/text_width.hpp"
 
 namespace qtutor::cli {
 
@@ -50,6 +53,7 @@ void setup_check(CLI::App& app, int* status) {
 }
 
 int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err) {
+    check_length(options.answer, max_answer_length, "--answer");
     AnswerKeyScope scope;
     scope.student = options.student;
     scope.first_variant_only = !options.student;
@@ -75,7 +79,7 @@ int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err)
     } else if (result.verdict == Verdict::Invalid) {
         report_input_error(err, InputError("the answer cannot be read: " + result.message, options.answer, result.position));
     } else {
-        out << render_check_text(result, checkable.solution, options.show_steps);
+        out << terminal_text(render_check_text(result, checkable.solution, options.show_steps));
     }
     return exit_status(result.verdict);
 }

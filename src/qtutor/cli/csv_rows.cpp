@@ -17,6 +17,7 @@
 #pragma GCC diagnostic pop
 
 #include "qtutor/core/base/errors.hpp"
+#include "qtutor/render/text/csv_text.hpp"
 
 namespace qtutor::cli {
 
@@ -62,6 +63,10 @@ void read_csv_rows(std::istream& in, const std::string& name, const std::array<s
                 continue;
             }
             if (!more) break;
+            // A ' that guards a formula (render/text/csv_text.hpp) is not part of the text.
+            for (auto& f : fields) {
+                if (const std::string_view text = csv_unguarded(f); text.size() != f.size()) f.erase(0, 1);
+            }
             on_row(reader.get_file_line(), fields);
         }
     } catch (const io::error::base& e) {

@@ -15,7 +15,8 @@ using CsvFields = std::array<std::string, N>;
 
 // Reads a CSV file with a header line (RFC 4180 quoting on one line, UTF-8 BOM
 // ignored, spaces around fields trimmed, blank lines skipped, extra columns
-// ignored, columns in any order) and calls on_row(line_number, fields) for each
+// ignored, columns in any order, a ' guarding a formula removed as
+// render/text/csv_text.hpp writes it) and calls on_row(line_number, fields) for each
 // row, fields in the order of `columns`. A malformed row (too few fields, an
 // unclosed quote) goes to on_bad_row(line_number, message) when one is given, and
 // reading goes on; without it, it is an error. Throws qtutor::Error naming the

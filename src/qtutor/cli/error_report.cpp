@@ -4,7 +4,10 @@
 
 namespace qtutor::cli {
 
-void report_error(std::ostream& out, std::string_view message) { out << "qtutor: error: " << message << '\n'; }
+// Messages quote what the user gave (ids, names, answers): shown safe for a terminal.
+void report_error(std::ostream& out, std::string_view message) {
+    out << "qtutor: error: " << terminal_text(message) << '\n';
+}
 
 void report_input_error(std::ostream& out, const InputError& error) {
     report_error(out, error.what());

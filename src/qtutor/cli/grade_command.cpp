@@ -19,6 +19,7 @@
 #include "qtutor/render/key/answer_key_reader.hpp"
 #include "qtutor/render/report/grade_book.hpp"
 #include "qtutor/render/report/grade_report.hpp"
+#include "qtutor/render/text/text_width.hpp"
 
 namespace qtutor::cli {
 
@@ -70,6 +71,7 @@ void setup_grade(CLI::App& app, int* status) {
     grade->add_option("--out", options->out, "Where to write grades.csv (default: standard output)");
     grade->add_option("--report", options->report, "Where to write the class report (Markdown)");
     grade->add_flag("--force", options->force, "Overwrite files that exist already");
+    add_encoding_option(*grade, options->encoding, "the answers");
     grade->footer("Exit status: 0 every row graded, 1 some rows could not be used (warnings say which), "
                   "2 a bad key or answers file.");
     grade->callback([options, status] { *status = run_grade(*options, std::cout, std::cerr); });
@@ -87,9 +89,11 @@ int run_grade(const GradeOptions& options, std::ostream& out, std::ostream& err)
     std::size_t rows = 0;
     std::size_t bad_rows = 0;
     std::size_t graded = 0;
+    // The first warnings are shown, the rest counted: a million duplicate rows are not a million lines.
+    constexpr std::size_t max_warnings = 20;
     auto warn = [&](unsigned line, const std::string& message) {
-        ++bad_rows;
-        err << fmt::format("qtutor: warning: {}:{}: {}\n", answers_name, line, message);
+        if (++bad_rows > max_warnings) return;
+        err << terminal_text(fmt::format("qtutor: warning: {}:{}: {}", answers_name, line, message)) << '\n';
     };
     // Each item solved once however many answer it (every student of a key made
     // without a roster has the same items); bounded, for a roster key's many items.
@@ -104,7 +108,10 @@ int run_grade(const GradeOptions& options, std::ostream& out, std::ostream& err)
         options.answers, {"student_id", "item", "answer"},
         [&](unsigned line, CsvFields<3>& fields) {
             ++rows;
-            const auto& [student_id, item_id, answer] = fields;
+            auto& [student_id, item_id, answer] = fields;
+            field_to_utf8(student_id, options.encoding, answers_name, line, "student_id");
+            field_to_utf8(item_id, options.encoding, answers_name, line, "item");
+            field_to_utf8(answer, options.encoding, answers_name, line, "answer");
             if (student_id.empty()) return warn(line, "empty student_id");
             if (item_id.empty()) return warn(line, "empty item");
             const GradeBook::Found found = book.find(student_id, item_id);
@@ -138,6 +145,10 @@ int run_grade(const GradeOptions& options, std::ostream& out, std::ostream& err)
     }
     write_files(written, options.force);
     if (options.out.empty()) write_grades_csv(out, book);
+    if (bad_rows > max_warnings) {
+        err << fmt::format("qtutor: warning: and {} more row(s) of {} that could not be used\n", bad_rows - max_warnings,
+                           answers_name);
+    }
     err << fmt::format("qtutor: {}\n", summary);
     if (bad_rows > 0) {
         err << fmt::format("qtutor: {} of {} row(s) of {} could not be used (see the warnings above)\n", bad_rows, rows,

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "qtutor/cli/input_text.hpp"
+
 namespace qtutor::cli {
 
 // `qtutor grade --key answer-key.json --answers answers.csv [--out grades.csv]
@@ -15,6 +17,7 @@ struct GradeOptions {
     std::string out;     // grades.csv; empty: standard output
     std::string report;  // the Markdown class report; empty: none
     bool force = false;
+    Encoding encoding = Encoding::Utf8; // of the answers
 };
 
 // Adds the `grade` subcommand to app; when it is chosen, runs it and stores its

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "qtutor/core/base/errors.hpp"
+#include "qtutor/render/text/text_width.hpp"
 
 namespace qtutor::cli {
 
@@ -142,7 +143,7 @@ std::optional<std::string> LineReader::read(std::string_view prompt) {
         return std::nullopt;
     }
     if (!text.empty() && text.back() == '\r') text.pop_back();
-    m_out << text << '\n';
+    m_out << terminal_text(text) << '\n'; // the transcript shows control characters escaped
     return text;
 }
 

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "qtutor/cli/input_text.hpp"
 #include "qtutor/cli/line_reader.hpp"
 #include "qtutor/cli/output_files.hpp"
 #include "qtutor/core/base/errors.hpp"
@@ -17,6 +18,7 @@
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/render/practice/practice_log.hpp"
 #include "qtutor/render/practice/practice_text.hpp"
+#include "qtutor/render/text/text_width.hpp"
 
 namespace qtutor::cli {
 
@@ -80,7 +82,7 @@ void setup_practice(CLI::App& app, int* status) {
                          "Exercises planned; a kind answered wrong or skipped comes back once more")
         ->check(CLI::Range(1, 100))
         ->capture_default_str();
-    practice->add_option("--seed", options->seed, "Seed: the same seed and answers give the same session (default: random)");
+    add_seed_option(*practice, options->seed, "Seed: the same seed and answers give the same session (default: random)");
     practice->add_option("--log", options->log, "Write the whole session as JSON to this file at the end");
     practice->add_flag("--force", options->force, "Overwrite the log file if it exists");
     practice->footer("At the prompt: an answer, or hint, steps, skip, quit, help. Ctrl-D and Ctrl-C end the session "
@@ -142,9 +144,9 @@ int run_practice(const PracticeCommandOptions& options, std::istream& in, std::o
             }
             const CheckResult& result = session.answer(*line);
             if (result.verdict == Verdict::Invalid) {
-                out << practice_unreadable(*line, result);
+                out << terminal_text(practice_unreadable(*line, result));
             } else {
-                out << practice_verdict(session.current(), result);
+                out << terminal_text(practice_verdict(session.current(), result));
                 done = result.verdict == Verdict::Correct;
             }
             break;

@@ -1,5 +1,6 @@
 #include "qtutor/cli/sheet_command.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "qtutor/cli/roster.hpp"
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/render/key/field_limits.hpp"
 #include "qtutor/render/sheet/sheet_job.hpp"
 
 namespace qtutor::cli {
@@ -74,7 +76,7 @@ void setup_sheet(CLI::App& app, int* status) {
         ->delimiter(',')
         ->capture_default_str();
     sheet->add_option("--count", options->count, "Exercises per section")->check(CLI::Range(1, 50))->capture_default_str();
-    sheet->add_option("--seed", options->seed, "Seed: the same seed gives the same sheet")->capture_default_str();
+    add_seed_option(*sheet, options->seed, "Seed: the same seed gives the same sheet")->capture_default_str();
     sheet->add_option("--difficulty", options->difficulty, "easy, medium or hard")
         ->check(CLI::IsMember({"easy", "medium", "hard"}))
         ->capture_default_str();
@@ -84,11 +86,15 @@ void setup_sheet(CLI::App& app, int* status) {
     sheet->add_option("--date", options->date, "Date, printed in the header");
     sheet->add_option("--points", options->points, "Points per exercise")->check(CLI::Range(1, 100))->capture_default_str();
     sheet->add_option("--students", options->students, "Roster CSV with columns id,name: one variant per student");
+    add_encoding_option(*sheet, options->encoding, "the roster");
     sheet->add_option("--formats", options->formats, "Output formats: md, tex, pdf, json, html, moodle")
         ->delimiter(',')
         ->capture_default_str();
     sheet->add_option("--out", options->out, "Output folder")->capture_default_str();
     sheet->add_option("--templates", options->templates, "Folder with templates overriding the built-in ones");
+    sheet->add_option("--pdf-timeout", options->pdf_timeout, "Seconds pdflatex may take for one PDF before it is stopped")
+        ->check(CLI::Range(1, 3600))
+        ->capture_default_str();
     sheet->add_flag("--force", options->force, "Overwrite files that exist already");
     sheet->add_flag("--rationalize", options->rationalize, "Write 1/√7 as √7/7 in the answer keys");
     sheet->add_flag("--no-pictures", options->no_pictures,
@@ -98,6 +104,11 @@ void setup_sheet(CLI::App& app, int* status) {
 }
 
 int run_sheet(const SheetOptions& options) {
+    // The header's texts go into the key, whose reader has the same limit.
+    for (const auto& [option, text] : {std::pair{"--title", &options.title}, std::pair{"--school", &options.school},
+                                       std::pair{"--course", &options.course}, std::pair{"--date", &options.date}}) {
+        check_length(*text, max_name_length, option);
+    }
     SheetJobOptions job;
     job.formats = parse_sheet_formats(options.formats);
     job.sections = resolve_sections(options.sections, generator_spec());
@@ -111,11 +122,13 @@ int run_sheet(const SheetOptions& options) {
             throw Error("pdf needs pdflatex, which is not installed (scripts/install-deps --pdf installs TeX Live), "
                         "or leave pdf out of --formats");
         }
-        job.compile_pdf = [program = *pdflatex](std::string_view latex, std::string_view file) {
-            return compile_pdf(program, latex, file);
+        job.compile_pdf = [program = *pdflatex, &options](std::string_view latex, std::string_view file) {
+            // A failed run's log is kept where the PDF would have gone; nothing else is written.
+            const fs::path log = fs::path(options.out) / fs::path(file).replace_extension(".log");
+            return compile_pdf(program, latex, file, {std::chrono::seconds(options.pdf_timeout), log});
         };
     }
-    const std::vector<Student> roster = options.students.empty() ? std::vector<Student>{} : read_roster(options.students);
+    const std::vector<Student> roster = options.students.empty() ? std::vector<Student>{} : read_roster(options.students, options.encoding);
     job.roster_name = options.students;
     job.header = SheetHeader{options.title, options.school, options.course, options.date, options.points};
     job.header.pictures = !options.no_pictures;

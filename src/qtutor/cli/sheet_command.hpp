@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "qtutor/cli/input_text.hpp"
+
 namespace qtutor::cli {
 
 // `qtutor sheet`: a homework sheet with its answer keys, one variant per student.
@@ -20,6 +22,8 @@ struct SheetOptions {
     std::string date;
     int points = 1;
     std::string students; // roster CSV; empty for one anonymous sheet
+    Encoding encoding = Encoding::Utf8; // of the roster
+    int pdf_timeout = 60; // seconds pdflatex may take for one PDF
     std::vector<std::string> formats{"md", "tex", "json"};
     std::string out = "sheet";
     std::string templates; // folder of templates overriding the built-in ones

@@ -16,16 +16,14 @@
 
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/render/key/answer_key.hpp"
+#include "qtutor/render/key/field_limits.hpp"
 #include "qtutor/render/print/answer_display.hpp"
 
 namespace qtutor::detail {
 
 using nlohmann::json;
 
-// Sizes of fields no key written by qtutor comes near; beyond them a file is refused.
-constexpr std::size_t max_id_length = 200;
-constexpr std::size_t max_name_length = 1000;
-constexpr std::size_t max_operand_length = 500;
+// The sizes of ids, names and operands (max_id_length, ...) are in field_limits.hpp.
 
 // "null", "a boolean", "a number", "a string", "an array" or "an object", for messages.
 const char* type_name(const json& v);
