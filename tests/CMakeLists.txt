@@ -53,6 +53,7 @@ set(QTUTOR_TEST_RENDER_SOURCES
   render/test_printers.cpp
   render/test_render_solved.cpp
   render/test_solution_render.cpp
+  render/test_text_safety.cpp
 )
 add_executable(test_render ${QTUTOR_TEST_RENDER_SOURCES})
 target_include_directories(test_render PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -71,6 +72,7 @@ set(QTUTOR_TEST_CLI_SOURCES
   cli/test_check_command.cpp
   cli/test_grade_command.cpp
   cli/test_hostile_inputs.cpp
+  cli/test_input_limits.cpp
   cli/test_output_files.cpp
   cli/test_practice_command.cpp
   cli/test_sheet_command.cpp
