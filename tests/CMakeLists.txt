@@ -71,6 +71,7 @@ set(QTUTOR_TEST_CLI_SOURCES
   cli/test_grade_command.cpp
   cli/test_hostile_inputs.cpp
   cli/test_output_files.cpp
+  cli/test_output_safety.cpp
   cli/test_practice_command.cpp
   cli/test_sheet_command.cpp
   cli/test_solve_command.cpp

@@ -48,11 +48,12 @@ ProcessResult sheet(std::vector<std::string> args, const std::vector<std::string
     return run_process(QTUTOR_BINARY, args, {}, environment);
 }
 
-// Every file below the folder, by relative path, with its content.
+// Every file below the folder, by relative path, with its content; not the
+// set's manifest (.qtutor-set), which OutputFiles writes, not the sheet job.
 std::map<std::string, std::string> tree(const fs::path& dir) {
     std::map<std::string, std::string> files;
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
-        if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read_file(e.path());
+        if (e.is_regular_file() && e.path().filename() != ".qtutor-set") files[fs::relative(e.path(), dir).string()] = read_file(e.path());
     }
     return files;
 }

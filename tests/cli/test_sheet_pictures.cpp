@@ -36,7 +36,8 @@ std::string read(const fs::path& path) {
 std::vector<std::string> files_under(const fs::path& folder) {
     std::vector<std::string> out;
     for (const auto& e : fs::recursive_directory_iterator(folder)) {
-        if (e.is_regular_file()) out.push_back(fs::relative(e.path(), folder).generic_string());
+        // Not the set's manifest, which OutputFiles writes, not the sheet job.
+        if (e.is_regular_file() && e.path().filename() != ".qtutor-set") out.push_back(fs::relative(e.path(), folder).generic_string());
     }
     std::sort(out.begin(), out.end());
     return out;

@@ -8,6 +8,7 @@
 #include "qtutor/cli/check_command.hpp"
 #include "qtutor/cli/error_report.hpp"
 #include "qtutor/cli/grade_command.hpp"
+#include "qtutor/cli/output_files.hpp"
 #include "qtutor/cli/practice_command.hpp"
 #include "qtutor/cli/sheet_command.hpp"
 #include "qtutor/cli/solve_command.hpp"
@@ -36,6 +37,9 @@ int run(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         report_error(std::cerr, e.what());
         return 2;
+    } catch (const Interrupted& e) {
+        report_error(std::cerr, e.what());
+        return 128 + e.signal(); // as the shell reports a run a signal ended
     } catch (const InputError& e) {
         report_input_error(std::cerr, e);
         return 2;

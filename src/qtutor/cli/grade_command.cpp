@@ -28,36 +28,52 @@ namespace {
 
 bool blank(std::string_view text) { return text.find_first_not_of(" \t\r\n") == std::string_view::npos; }
 
-// Throws Error naming the first file that exists, unless force is set.
-void refuse_existing(const std::vector<fs::path>& paths, bool force) {
-    if (force) return;
-    for (const auto& p : paths) {
-        if (fs::exists(p)) throw Error(fmt::format("{} exists already (use --force to overwrite)", p.string()));
-    }
-}
-
 // Writes a file's text to a stream, so that a large grades.csv is never held whole.
 using Writer = std::function<void(std::ostream&)>;
 
-// Writes files that may lie in different folders whole or not at all: one
-// OutputFiles per folder, every file staged before any is moved into place.
-void write_files(const std::vector<std::pair<fs::path, Writer>>& files, bool force) {
-    std::map<fs::path, std::unique_ptr<OutputFiles>> by_folder;
-    std::vector<fs::path> targets;
-    for (const auto& [path, writer] : files) {
-        const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-        auto& staged = by_folder[folder];
-        if (!staged) staged = std::make_unique<OutputFiles>(folder, force);
-        std::ofstream file(staged->staged_path(path.filename()), std::ios::binary);
-        writer(file);
-        file.close();
-        if (!file) throw Error(fmt::format("cannot write {}", path.string()));
-        staged->adopt(path.filename());
-        targets.push_back(path);
+fs::path folder_of(const fs::path& path) { return path.parent_path().empty() ? fs::path(".") : path.parent_path(); }
+
+// The output files of a grading, which may lie in different folders: one
+// OutputFiles per folder, locked and checked before the work.
+class GradeOutputs {
+public:
+    GradeOutputs(const std::vector<fs::path>& targets, const std::vector<fs::path>& inputs, bool force) {
+        for (const fs::path& target : targets) {
+            auto& files = m_by_folder[folder_of(target)];
+            if (!files) {
+                files = std::make_unique<OutputFiles>(folder_of(target), force);
+                for (const fs::path& input : inputs) files->protect_input(input);
+            }
+            files->refuse_existing({target.filename()});
+        }
     }
-    refuse_existing(targets, force);
-    for (auto& [folder, staged] : by_folder) staged->commit();
-}
+
+    // Every file staged before any is moved into place; a folder's failing
+    // commit undoes the folders committed before it.
+    void write(const std::vector<std::pair<fs::path, Writer>>& files) {
+        for (const auto& [path, writer] : files) {
+            OutputFiles& staged = *m_by_folder.at(folder_of(path));
+            std::ofstream file(staged.staged_path(path.filename()), std::ios::binary);
+            writer(file);
+            file.close();
+            if (!file) throw Error(fmt::format("cannot write {}", path.string()));
+            staged.adopt(path.filename());
+        }
+        std::vector<OutputFiles*> done;
+        try {
+            for (auto& [folder, staged] : m_by_folder) {
+                staged->commit();
+                done.push_back(staged.get());
+            }
+        } catch (...) {
+            for (OutputFiles* committed : done) committed->undo();
+            throw;
+        }
+    }
+
+private:
+    std::map<fs::path, std::unique_ptr<OutputFiles>> m_by_folder;
+};
 
 } // namespace
 
@@ -67,7 +83,7 @@ void setup_grade(CLI::App& app, int* status) {
     grade->add_option("--key", options->key, "The JSON answer key that qtutor sheet wrote (answer-key.json)")->required();
     grade->add_option("--answers", options->answers, "CSV with the columns student_id,item,answer, one answer a row")
         ->required();
-    grade->add_option("--out", options->out, "Where to write grades.csv (default: standard output)");
+    grade->add_option("--out", options->out, "Where to write grades.csv (default, or -: standard output)");
     grade->add_option("--report", options->report, "Where to write the class report (Markdown)");
     grade->add_flag("--force", options->force, "Overwrite files that exist already");
     grade->footer("Exit status: 0 every row graded, 1 some rows could not be used (warnings say which), "
@@ -76,10 +92,14 @@ void setup_grade(CLI::App& app, int* status) {
 }
 
 int run_grade(const GradeOptions& options, std::ostream& out, std::ostream& err) {
+    const std::string out_file = options.out == "-" ? "" : options.out; // "-": standard output, as without --out
     std::vector<fs::path> targets;
-    if (!options.out.empty()) targets.emplace_back(options.out);
+    if (!out_file.empty()) targets.emplace_back(out_file);
     if (!options.report.empty()) targets.emplace_back(options.report);
-    refuse_existing(targets, options.force); // before the work: nothing is lost
+    // Before the work: nothing is lost, no input overwritten.
+    refuse_same_files({{"--out", out_file}, {"--report", options.report}, {"--key", options.key},
+                       {"--answers", options.answers}});
+    GradeOutputs outputs(targets, {options.key, options.answers}, options.force);
 
     const AnswerKey key = read_answer_key(fs::path(options.key));
     GradeBook book(key);
@@ -130,14 +150,14 @@ int run_grade(const GradeOptions& options, std::ostream& out, std::ostream& err)
         fmt::format("graded {} answer(s) of {} student(s); {} of {} item(s) unanswered", graded, book.students().size(),
                     entries - graded, entries);
     std::vector<std::pair<fs::path, Writer>> written;
-    if (!options.out.empty()) written.emplace_back(options.out, [&](std::ostream& o) { write_grades_csv(o, book); });
+    if (!out_file.empty()) written.emplace_back(out_file, [&](std::ostream& o) { write_grades_csv(o, book); });
     if (!options.report.empty()) {
         written.emplace_back(options.report, [&](std::ostream& o) {
             o << render_grade_report(book, {options.key, options.answers, bad_rows});
         });
     }
-    write_files(written, options.force);
-    if (options.out.empty()) write_grades_csv(out, book);
+    outputs.write(written);
+    if (out_file.empty()) write_grades_csv(out, book);
     err << fmt::format("qtutor: {}\n", summary);
     if (bad_rows > 0) {
         err << fmt::format("qtutor: {} of {} row(s) of {} could not be used (see the warnings above)\n", bad_rows, rows,

@@ -97,12 +97,11 @@ int run_practice(const PracticeCommandOptions& options, std::istream& in, std::o
     session_options.seed = options.seed ? *options.seed : random_seed();
 
     // The log's place is checked before the session: the student's work is never lost at the end.
+    // The folder is not held during the session: others may write their logs beside it.
     std::optional<LogTarget> target;
-    std::optional<OutputFiles> files;
     if (!options.log.empty()) {
         target = log_target(options.log);
-        files.emplace(target->folder, options.force);
-        files->refuse_existing({target->name});
+        OutputFiles(target->folder, options.force).refuse_existing({target->name});
     }
     PracticeSession session(session_options, spec);
 
@@ -158,9 +157,11 @@ int run_practice(const PracticeCommandOptions& options, std::istream& in, std::o
 
     out << '\n' << practice_summary(session.summary(), spec);
     out.flush();
-    if (files) {
-        files->write(target->name, practice_log_text(session));
-        files->commit();
+    if (target) {
+        OutputFiles files(target->folder, options.force);
+        files.refuse_existing({target->name});
+        files.write(target->name, practice_log_text(session));
+        files.commit();
         std::cerr << fmt::format("qtutor: wrote {}\n", options.log);
     }
     return 0;

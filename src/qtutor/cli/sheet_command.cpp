@@ -30,7 +30,7 @@ public:
     std::ostream& stream() override { return m_stream; }
     void close() override {
         m_stream.close();
-        if (!m_stream) throw Error(fmt::format("cannot write {}", m_file.generic_string()));
+        if (!m_stream) throw Error(fmt::format("cannot write {} in {}", m_file.generic_string(), m_files.root().string()));
         m_files.adopt(m_file);
     }
 
@@ -41,11 +41,12 @@ private:
 };
 
 // The job's files, staged in the output folder until commit() moves them all
-// into place. The folder is made when the job first names its files, after it
-// has checked the roster, as before the job existed.
+// into place as one set. The folder is made (and locked) when the job first
+// names its files, after it has checked the roster, as before the job existed.
 class StagedSink final : public SheetSink {
 public:
-    StagedSink(fs::path root, bool force) : m_root(std::move(root)), m_force(force) {}
+    StagedSink(fs::path root, bool force, fs::path roster)
+        : m_root(std::move(root)), m_force(force), m_roster(std::move(roster)) {}
     void reserve(const std::vector<fs::path>& files) override { output().refuse_existing(files); }
     void write(const fs::path& file, std::string_view bytes) override { output().write(file, bytes); }
     std::unique_ptr<StreamedFile> open(const fs::path& file) override {
@@ -55,12 +56,16 @@ public:
 
 private:
     OutputFiles& output() {
-        if (!m_output) m_output.emplace(m_root, m_force);
+        if (!m_output) {
+            m_output.emplace(m_root, m_force, OutputFiles::Kind::set);
+            if (!m_roster.empty()) m_output->protect_input(m_roster);
+        }
         return *m_output;
     }
 
     fs::path m_root;
     bool m_force;
+    fs::path m_roster;
     std::optional<OutputFiles> m_output;
 };
 
@@ -89,7 +94,7 @@ void setup_sheet(CLI::App& app, int* status) {
         ->capture_default_str();
     sheet->add_option("--out", options->out, "Output folder")->capture_default_str();
     sheet->add_option("--templates", options->templates, "Folder with templates overriding the built-in ones");
-    sheet->add_flag("--force", options->force, "Overwrite files that exist already");
+    sheet->add_flag("--force", options->force, "Replace the set an earlier run wrote to --out, and files in the way");
     sheet->add_flag("--rationalize", options->rationalize, "Write 1/√7 as √7/7 in the answer keys");
     sheet->add_flag("--no-pictures", options->no_pictures,
                     "Leave the pictures of the rotations out of the answer keys");
@@ -121,7 +126,7 @@ int run_sheet(const SheetOptions& options) {
     job.header.pictures = !options.no_pictures;
     job.print.rationalize = options.rationalize;
 
-    StagedSink sink(options.out, options.force);
+    StagedSink sink(options.out, options.force, options.students);
     std::optional<Progress> progress;
     const std::size_t files =
         run_sheet_job(roster, job, sink, [&](std::size_t done, std::size_t total, std::string_view label) {

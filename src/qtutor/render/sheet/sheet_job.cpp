@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <future>
 #include <map>
 #include <memory>
@@ -218,13 +219,20 @@ struct VariantPlan {
 std::vector<VariantPlan> plan_variants(const std::vector<Student>& roster, const SheetJobOptions& options) {
     if (roster.empty()) return {VariantPlan{std::nullopt, {}, options.seed}};
     std::vector<VariantPlan> plans;
+    // By the folder's name in lower case: on a file system that ignores case
+    // (macOS, Windows) 'Ann' and 'ann' are one folder.
     std::map<std::string, std::string> id_of_folder;
     for (const Student& student : roster) {
         const std::string folder = safe_file_name(student.id);
-        const auto [it, inserted] = id_of_folder.emplace(folder, student.id);
+        std::string key = folder;
+        std::transform(key.begin(), key.end(), key.begin(),
+                       [](unsigned char c) { return c < 0x80 ? static_cast<char>(std::tolower(c)) : static_cast<char>(c); });
+        const auto [it, inserted] = id_of_folder.emplace(key, student.id);
         if (!inserted) {
-            throw Error(fmt::format("{}: student ids '{}' and '{}' would share the folder '{}'", options.roster_name,
-                                    it->second, student.id, folder));
+            const std::string other = safe_file_name(it->second);
+            throw Error(fmt::format("{}: student ids '{}' and '{}' would share the folder '{}'{}", options.roster_name,
+                                    it->second, student.id, folder,
+                                    other == folder ? "" : " where file names ignore case (macOS, Windows)"));
         }
         plans.push_back({student, folder, derive_seed(options.seed, student.id)});
     }
