@@ -45,6 +45,9 @@ struct SectionSelection {
 // qtutor::Error naming an unknown section or a kind the section does not have.
 SectionSelection parse_section_selector(std::string_view selector, const GeneratorSpec& spec);
 
+// An entry of a comma-separated option as typed, without the spaces and tabs around it.
+std::string_view trim_entry(std::string_view text);
+
 // Turns what a user typed after --sections into section selectors for
 // generate_exercises: section slugs ("product"), chapter numbers ("5.c"; "5" for
 // 5.a–5.c), kind names ("length": its section, restricted to that kind),

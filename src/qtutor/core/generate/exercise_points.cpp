@@ -11,13 +11,6 @@ namespace {
 
 constexpr int max_points = 100;
 
-std::string_view trim(std::string_view text) {
-    const auto first = text.find_first_not_of(" \t");
-    if (first == std::string_view::npos) return {};
-    const auto last = text.find_last_not_of(" \t");
-    return text.substr(first, last - first + 1);
-}
-
 int points_number(std::string_view text, std::string_view entry) {
     int value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -53,7 +46,7 @@ int PointsRule::points_for(Kind kind, int kind_default) const {
 PointsRule parse_points(const std::vector<std::string>& entries, const GeneratorSpec& spec) {
     PointsRule rule;
     for (const std::string& raw : entries) {
-        const std::string_view entry = trim(raw);
+        const std::string_view entry = trim_entry(raw);
         const auto equals = entry.find('=');
         if (equals == std::string_view::npos) {
             rule.every = points_number(entry, entry);
@@ -61,8 +54,8 @@ PointsRule parse_points(const std::vector<std::string>& entries, const Generator
             rule.by_kind.clear();
             continue;
         }
-        const int points = points_number(trim(entry.substr(equals + 1)), entry);
-        const std::string name(trim(entry.substr(0, equals)));
+        const int points = points_number(trim_entry(entry.substr(equals + 1)), entry);
+        const std::string name(trim_entry(entry.substr(0, equals)));
         if (name.empty() || name == "all") {
             throw Error("--points: '" + std::string(entry) + "' names no kind or section (write N alone for every exercise)");
         }

@@ -9,14 +9,14 @@
 
 namespace qtutor {
 
-namespace {
-
-std::string_view trim(std::string_view text) {
+std::string_view trim_entry(std::string_view text) {
     const auto first = text.find_first_not_of(" \t");
     if (first == std::string_view::npos) return {};
     const auto last = text.find_last_not_of(" \t");
     return text.substr(first, last - first + 1);
 }
+
+namespace {
 
 // "5" names 5.a, 5.b and 5.c; "5.c" names only itself.
 bool chapter_matches(std::string_view chapter, std::string_view name) {
@@ -112,7 +112,7 @@ std::vector<std::string> resolve_sections(const std::vector<std::string>& names,
     if (names.empty()) throw Error("no section given; valid: " + valid_names(spec));
     std::vector<Selected> selected;
     for (const std::string& raw : names) {
-        const std::string_view name = trim(raw);
+        const std::string_view name = trim_entry(raw);
         if (name == "all") {
             for (const SectionSpec& section : spec.sections) select(selected, section, std::nullopt);
             continue;
