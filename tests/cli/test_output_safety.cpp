@@ -115,13 +115,17 @@ public:
         int status = 0;
         while (::waitpid(m_pid, &status, 0) < 0 && errno == EINTR) {
         }
+        m_signalled = WIFSIGNALED(status);
         return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     }
+    // Whether the signal's default action ended it (it had no handler then), not qtutor's exit.
+    bool signalled() const { return m_signalled; }
     std::string err() const { return read(m_log.string() + ".err"); }
 
 private:
     pid_t m_pid = 0;
     fs::path m_log;
+    bool m_signalled = false;
 };
 
 } // namespace
@@ -326,13 +330,20 @@ TEST(OutputSafety, AStopSignalLeavesNoStaging) {
         run.signal(number);
         const int status = run.wait();
         EXPECT_TRUE(status == 0 || status == 128 + number) << status << run.err();
-        if (status != 0) {
-            ++stopped;
-            EXPECT_EQ(line_count(run.err()), 1U) << run.err();
-        }
+        if (status != 0) ++stopped;
         EXPECT_FALSE(has_staging(out)) << "attempt " << attempt;
         const auto now = tree(out);
-        EXPECT_TRUE(now == (status == 0 ? new_set : old_set)) << "attempt " << attempt;
+        if (run.signalled()) {
+            // Ended by the signal's default action: before the run staged anything (a slow
+            // start, as under AddressSanitizer) or after its commit, when there is nothing to tidy.
+            EXPECT_TRUE(now == old_set || now == new_set) << "attempt " << attempt;
+        } else if (status != 0) {
+            // Stopped by qtutor's handler: rolled back, with one line saying so.
+            EXPECT_EQ(line_count(run.err()), 1U) << run.err();
+            EXPECT_TRUE(now == old_set) << "attempt " << attempt;
+        } else {
+            EXPECT_TRUE(now == new_set) << "attempt " << attempt;
+        }
     }
     EXPECT_GT(stopped, 0);
 }
