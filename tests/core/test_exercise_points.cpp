@@ -10,7 +10,7 @@
 namespace qtutor {
 namespace {
 
-int default_points(Kind kind) { return generator_spec().section_of(kind)->find_kind(kind)->points; }
+int default_points(Kind kind) { return generator_spec().kind_points(kind); }
 
 int points(const std::vector<std::string>& entries, Kind kind) {
     return parse_points(entries, generator_spec()).points_for(kind, default_points(kind));

@@ -110,7 +110,7 @@ TEST(AnswerKeyJson, TwoStudentSheetValidatesAgainstTheSchema) {
             EXPECT_EQ(item.at("section"), source.exercise.section);
             EXPECT_EQ(item.at("kind"), kind_info(source.exercise.problem.kind).name);
             // The kind's points from content/sections.json.
-            EXPECT_EQ(item.at("points"), generator_spec().section_of(source.exercise.problem.kind)->find_kind(source.exercise.problem.kind)->points);
+            EXPECT_EQ(item.at("points"), generator_spec().kind_points(source.exercise.problem.kind));
             EXPECT_EQ(item.at("prompt").at("latex"), render_prompt(source.exercise, PromptSyntax::Latex));
             EXPECT_EQ(item.at("prompt").at("text"), render_prompt(source.exercise, PromptSyntax::Unicode));
         }

@@ -107,7 +107,7 @@ TEST(SheetDocuments, MarkdownWorksheetHasHeaderLinesAndNumberedExercises) {
     EXPECT_NE(md.find("Name: Ada Lovelace\\\nStudent ID: s-17\\\nScore: \\_\\_\\_\\_\\_\\_ / 158\n"), std::string::npos);
     for (std::size_t i = 1; i <= n; ++i) {
         const Kind kind = variant.items[i - 1].exercise.problem.kind;
-        const int points = generator_spec().section_of(kind)->find_kind(kind)->points;
+        const int points = generator_spec().kind_points(kind);
         EXPECT_EQ(count_of(md, "**Exercise " + std::to_string(i) + "** (" + std::to_string(points) + " points). "), 1U) << i;
     }
     EXPECT_EQ(count_of(md, "**Exercise "), n);

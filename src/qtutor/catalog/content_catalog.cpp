@@ -280,7 +280,8 @@ SectionSpec parse_section(const Json& object, const std::string& path,
             if (other == *kind) bad(epath + ".kind", "kind \"" + name + "\" is already in another section");
         }
         KindSpec kind_spec{*kind, {}, static_cast<int>(integer_at(exercises[i], "points", epath, 1, 100))};
-        if (const int unit = component_points_unit(kind_info(*kind).answer); kind_spec.points % unit != 0) {
+        if (const AnswerShape shape = kind_info(*kind).answer; !splits_into_whole_points(shape, kind_spec.points)) {
+            const int unit = component_points_unit(shape);
             bad(epath + ".points", "a " + name + " answer is checked in " + std::to_string(unit) +
                                        " shares, so its points must be a multiple of " + std::to_string(unit));
         }

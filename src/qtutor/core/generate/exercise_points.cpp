@@ -76,8 +76,8 @@ std::optional<std::pair<Kind, int>> unsplittable_points(const PointsRule& rule, 
                                                          const GeneratorSpec& spec) {
     for (const std::string& selector : sections) {
         for (const Kind kind : parse_section_selector(selector, spec).kinds) {
-            const int points = rule.points_for(kind, spec.section_of(kind)->find_kind(kind)->points);
-            if (points % component_points_unit(kind_info(kind).answer) != 0) return std::pair{kind, points};
+            const int points = rule.points_for(kind, spec.kind_points(kind));
+            if (!splits_into_whole_points(kind_info(kind).answer, points)) return std::pair{kind, points};
         }
     }
     return std::nullopt;

@@ -41,4 +41,10 @@ const SectionSpec* GeneratorSpec::section_of(Kind kind) const {
     return nullptr;
 }
 
+int GeneratorSpec::kind_points(Kind kind) const {
+    const SectionSpec* section = section_of(kind);
+    if (section == nullptr) throw std::logic_error("kind_points: no section has this kind");
+    return section->find_kind(kind)->points;
+}
+
 } // namespace qtutor

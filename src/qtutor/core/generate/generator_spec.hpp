@@ -155,6 +155,9 @@ struct GeneratorSpec {
     const SectionSpec* find_section(std::string_view slug) const;
     // The section that has this kind, or nullptr.
     const SectionSpec* section_of(Kind kind) const;
+    // What an exercise of the kind is worth by default (its KindSpec's points).
+    // Throws std::logic_error for a kind no section has.
+    int kind_points(Kind kind) const;
     friend bool operator==(const GeneratorSpec&, const GeneratorSpec&) = default;
 };
 

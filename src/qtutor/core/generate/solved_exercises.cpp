@@ -13,7 +13,7 @@ std::vector<SolvedExercise> solved_exercises(const std::vector<std::string>& sec
     for (auto& exercise : exercises) {
         Solution solution = solve(exercise.problem);
         const Kind kind = exercise.problem.kind;
-        solved.push_back({std::move(exercise), std::move(solution), spec.section_of(kind)->find_kind(kind)->points});
+        solved.push_back({std::move(exercise), std::move(solution), spec.kind_points(kind)});
     }
     return solved;
 }

@@ -36,6 +36,11 @@ constexpr int component_points_unit(AnswerShape shape) {
     return shape == AnswerShape::Parts ? 6 : static_cast<int>(answer_value_count(shape));
 }
 
+// Whether `points` give each component of the shape whole points.
+constexpr bool splits_into_whole_points(AnswerShape shape, int points) {
+    return points % component_points_unit(shape) == 0;
+}
+
 // The whole points of component i when the answer is worth `points` (a multiple
 // of component_points_unit): parts' real part is 3 of every 6.
 constexpr int component_points(AnswerShape shape, std::size_t i, int points) {

@@ -192,7 +192,7 @@ bool asks_stated_sign(const CheckPolicy& policy, AnswerShape shape) {
 // chapter writes them, a gap for each component.
 std::string cloze_answer(const Answer& answer, int points, const CheckPolicy& policy, const MoodleHtml& html) {
     const std::vector<Number> v = asks_stated_sign(policy, answer.shape) ? in_stated_sign(answer.values) : answer.values;
-    if (points % component_points_unit(answer.shape) != 0) {
+    if (!splits_into_whole_points(answer.shape, points)) {
         throw std::logic_error("cloze_answer: points that do not split into whole points for each box");
     }
     // Each box worth its component's share of the points, so Moodle's mark (the sum) is the sheet's.
