@@ -2,7 +2,10 @@
 // each component style (textbook numbers; three-decimal numbers; decimals and
 // fractions mixed), against Eigen (an independent implementation, in doubles).
 // None may be refused: the exact numbers have no size limit a homework reaches.
+// The sanitizer run (ctest --preset asan) sets QTUTOR_CROSSCHECK_INPUTS to a
+// tenth: there the inputs hunt memory errors, which a thousand find as well.
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <numbers>
 #include <vector>
@@ -19,7 +22,10 @@ using qtutor::testing::RandomInputs;
 
 namespace {
 
-constexpr int inputs_per_kind = 10000;
+int inputs_per_style() {
+    const char* count = std::getenv("QTUTOR_CROSSCHECK_INPUTS");
+    return count != nullptr ? std::atoi(count) : 10000;
+}
 
 Eigen::Quaterniond to_eigen(const Quaternion& q) {
     return {q.w.to_double(), q.x.to_double(), q.y.to_double(), q.z.to_double()};
@@ -48,7 +54,9 @@ void cross_check(Kind kind, std::uint64_t seed, const std::function<Problem(Rand
     for (const ComponentStyle style : {ComponentStyle::Textbook, ComponentStyle::Decimals, ComponentStyle::DecimalsAndFractions}) {
         RandomInputs random(seed, style);
         const int style_number = static_cast<int>(style);
-        for (int i = 0; i < inputs_per_kind; ++i) {
+        const int inputs = inputs_per_style();
+        ASSERT_GT(inputs, 0) << "QTUTOR_CROSSCHECK_INPUTS";
+        for (int i = 0; i < inputs; ++i) {
             Problem problem = draw(random);
             problem.kind = kind;
             Solution solution;
