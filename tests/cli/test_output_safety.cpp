@@ -347,3 +347,61 @@ TEST(OutputSafety, AStopSignalLeavesNoStaging) {
     }
     EXPECT_GT(stopped, 0);
 }
+
+// F1 (disk full): the forced run meets ENOSPC at a different point for each
+// size of a small tmpfs, from its first file to the last; --out must be the
+// old set each time it fails (one line, status 2, no staging left) and the new
+// set when it fits. The tmpfs is mounted in a user and mount namespace of its
+// own (`unshare`), which needs no privileges where user namespaces are allowed.
+TEST(OutputSafety, ADiskFullAtAnyPointLeavesTheOldSet) {
+    const fs::path dir = scratch_folder("safety-enospc");
+    const fs::path roster = make_roster(dir, 5);
+    const auto new_args = [&](const fs::path& out, bool force) {
+        std::vector<std::string> args = {"sheet", "-q", "--students", roster.string(), "--sections", "all",
+                                         "--count", "2", "--seed", "2", "--formats", "md,json", "--out", out.string()};
+        if (force) args.emplace_back("--force");
+        return args;
+    };
+    ASSERT_EQ(run_process(QTUTOR_BINARY, sheet_args(roster, 1, dir / "old", false)).status, 0);
+    ASSERT_EQ(run_process(QTUTOR_BINARY, new_args(dir / "new", false)).status, 0);
+    const auto old_set = tree(dir / "old");
+    const auto new_set = tree(dir / "new");
+    std::uintmax_t new_bytes = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(dir / "new")) {
+        if (entry.is_regular_file()) new_bytes += (entry.file_size() + 4095) / 4096 * 4096; // tmpfs pages
+    }
+    fs::create_directories(dir / "mnt");
+    int failed = 0;
+    int fitted = 0;
+    for (int step = 1; step <= 8; ++step) {
+        // From a tenth of the new set's size to a little more than old and new together.
+        const std::uintmax_t kib = (200 * 1024 + new_bytes * step * 15 / 100) / 1024;
+        const fs::path result = dir / ("result" + std::to_string(step));
+        std::string script = "mount -t tmpfs -o size=" + std::to_string(kib) + "k tmpfs '" + (dir / "mnt").string() +
+                             "' || exit 77\ncp -a '" + (dir / "old").string() + "' '" + (dir / "mnt" / "out").string() +
+                             "' || exit 78\n'" + std::string(QTUTOR_BINARY) + "'";
+        for (const std::string& a : new_args(dir / "mnt" / "out", true)) script += " '" + a + "'";
+        script += " 2>'" + result.string() + ".err'\necho $? >'" + result.string() + ".status'\ncp -a '" +
+                  (dir / "mnt" / "out").string() + "' '" + result.string() + "'\n";
+        const auto run = run_process("/usr/bin/unshare", {"--user", "--map-root-user", "--mount", "sh", "-c", script});
+        if (run.status == 77) GTEST_SKIP() << "cannot mount a tmpfs in a user namespace here: " << run.err;
+        ASSERT_EQ(run.status, 0) << run.err;
+        const int status = std::stoi(read(result.string() + ".status"));
+        const std::string err = read(result.string() + ".err");
+        const auto now = tree(result);
+        EXPECT_FALSE(has_staging(result)) << kib << " KiB";
+        if (status == 0) {
+            ++fitted;
+            EXPECT_TRUE(now == new_set) << kib << " KiB";
+        } else {
+            ++failed;
+            EXPECT_EQ(status, 2) << kib << " KiB: " << err;
+            EXPECT_EQ(line_count(err), 1U) << err;
+            EXPECT_NE(err.find("no space left on the device"), std::string::npos) << err;
+            EXPECT_TRUE(now == old_set) << kib << " KiB: " << err;
+        }
+    }
+    std::cout << "[ enospc ] " << failed << " size(s) full, " << fitted << " size(s) fitted\n";
+    EXPECT_GE(failed, 5);
+    EXPECT_GE(fitted, 1);
+}
