@@ -11,6 +11,7 @@
 #include <pugixml.hpp>
 
 #include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/solve/solve.hpp"
 #include "qtutor/render/picture/rotation_picture.hpp"
 #include "support/latex_compile.hpp"
 #include "support/run_process.hpp"
@@ -89,8 +90,10 @@ TEST(SheetPictures, RotateVectorAfterIsWhereSolveRotatePutsIt) {
         const auto after_tip = svg_arrow_tip(svg, "vector-after");
         ASSERT_TRUE(before_tip && after_tip);
         // The drawing's scale, from where u⃗ is drawn; then u⃗' must be at the same scale.
-        const qtutor::Point2 pb = qtutor::project(before);
-        const qtutor::Point2 pa = qtutor::project(after);
+        // The view the picture was drawn in (the default unless it saw the turn edge-on).
+        const qtutor::PictureView view = qtutor::rotation_picture(qtutor::solve(problem))->view;
+        const qtutor::Point2 pb = view.project(before);
+        const qtutor::Point2 pa = view.project(after);
         const double scale = std::hypot(before_tip->x, before_tip->y) / std::hypot(pb.x, pb.y);
         EXPECT_LT(svg_distance(*after_tip, {scale * pa.x, scale * pa.y}), 2e-3) << id << "\n" << svg_text;
         EXPECT_LT(svg_distance(*before_tip, {scale * pb.x, scale * pb.y}), 2e-3) << id;

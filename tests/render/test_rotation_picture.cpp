@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <numbers>
 #include <regex>
 #include <set>
@@ -66,7 +67,7 @@ Eigen::Vector3d turned_vector(const Problem& p) {
 }
 
 SvgPoint drawn_at(const RotationPicture& picture, const Eigen::Vector3d& v) {
-    const Point2 p = project({v.x(), v.y(), v.z()});
+    const Point2 p = picture.view.project({v.x(), v.y(), v.z()});
     return {picture.scale * p.x, picture.scale * p.y};
 }
 
@@ -184,7 +185,17 @@ TEST(RotationPicture, SvgIsStandaloneSvgWithItsParts) {
         EXPECT_EQ(file.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg ", 0), 0U);
         const std::string inline_svg = svg_picture(*picture, SvgPlacement::Inline);
         EXPECT_EQ(inline_svg.rfind("<svg ", 0), 0U);
-        EXPECT_EQ(inline_svg.find(" id="), std::string::npos) << "ids would clash between pictures of one page";
+        // For screen readers: an image labelled by its caption, under an id of its own
+        // (pictures share a page), and only that one id.
+        const std::string named = svg_picture(*picture, SvgPlacement::Inline, "picture-" + item.exercise.id);
+        pugi::xml_document inline_doc;
+        const pugi::xml_node inline_root = parse_svg(inline_doc, named);
+        EXPECT_STREQ(inline_root.attribute("role").value(), "img");
+        const std::string title_id = "picture-" + item.exercise.id + "-title";
+        EXPECT_EQ(inline_root.attribute("aria-labelledby").value(), title_id);
+        EXPECT_EQ(inline_root.child("title").attribute("id").value(), title_id);
+        EXPECT_EQ(inline_root.child("title").child_value(), picture->caption.text);
+        EXPECT_EQ(count_of(named, " id="), 1);
         pugi::xml_document doc;
         const pugi::xml_node svg = parse_svg(doc, file);
         ASSERT_TRUE(svg);
@@ -433,4 +444,89 @@ TEST(AnswerKeyPictures, LatexKeyWithPicturesCompiles) {
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
     EXPECT_EQ(run.log.find("\n! "), std::string::npos);
     EXPECT_TRUE(qtutor::testing::overfull_hbox_widths(run.log).empty()) << qtutor::testing::overfull_report(run.log, 0);
+}
+
+namespace {
+
+// How round the drawn arc is: the square root of the ratio of the smaller to the
+// larger principal variance of its points (1 for a whole circle seen face-on,
+// the ellipse's axis ratio for a whole ellipse, 0 for a straight line).
+double arc_roundness(const std::vector<SvgPoint>& points) {
+    double mx = 0, my = 0;
+    for (const SvgPoint p : points) {
+        mx += p.x;
+        my += p.y;
+    }
+    mx /= static_cast<double>(points.size());
+    my /= static_cast<double>(points.size());
+    double sxx = 0, syy = 0, sxy = 0;
+    for (const SvgPoint p : points) {
+        sxx += (p.x - mx) * (p.x - mx);
+        syy += (p.y - my) * (p.y - my);
+        sxy += (p.x - mx) * (p.y - my);
+    }
+    const double mean = (sxx + syy) / 2;
+    const double spread = std::sqrt((sxx - syy) * (sxx - syy) / 4 + sxy * sxy);
+    return std::sqrt(std::max(0.0, mean - spread) / (mean + spread));
+}
+
+std::vector<SvgPoint> arc_points(const RotationPicture& picture) {
+    pugi::xml_document doc;
+    const pugi::xml_node svg = parse_svg(doc, svg_picture(picture, SvgPlacement::File));
+    const auto arcs = svg_elements(svg, "polyline", "arc");
+    return arcs.empty() ? std::vector<SvgPoint>{} : svg_points(arcs[0].attribute("points").value());
+}
+
+} // namespace
+
+// Issue 17: a 215° turn about an axis that the default view sees edge-on was a
+// short straight line. The view turns about z until the arc opens.
+TEST(RotationPicture, AnArcSeenEdgeOnGetsAnotherView) {
+    // (1, −√3, 0) is perpendicular to the default view's line of sight.
+    const Solution s = solved("rotate", {"(1,-sqrt(3),0)", "215", "(0,0,2)"});
+    auto picture = rotation_picture(s);
+    ASSERT_TRUE(picture);
+    EXPECT_FALSE(picture->view == PictureView{});
+    const Point3 eye = picture->view.towards_viewer();
+    EXPECT_GE(std::abs(eye.x * 0.5 - eye.y * std::sqrt(3.0) / 2), 0.3);
+    EXPECT_GT(arc_roundness(arc_points(*picture)), 0.2);
+    // The same arc in the default view: the line the issue saw.
+    RotationPicture flat = *picture;
+    const Eigen::Vector3d axis = Eigen::Vector3d(1, -std::sqrt(3.0), 0).normalized();
+    std::vector<SvgPoint> default_points;
+    for (int i = 0; i <= 40; ++i) {
+        const Eigen::Vector3d p = Eigen::AngleAxisd(215 * std::numbers::pi / 180 * i / 40, axis) * Eigen::Vector3d(0, 0, 1.4);
+        const Point2 q = project({p.x(), p.y(), p.z()});
+        default_points.push_back({q.x, q.y});
+    }
+    EXPECT_LT(arc_roundness(default_points), 0.01);
+    // Common turns keep the default view, so their pictures did not change.
+    EXPECT_TRUE(rotation_picture(solved("rotate", {"(0,0,1)", "90", "(1,0,0)"}))->view == PictureView{});
+    EXPECT_TRUE(rotation_picture(solved("rotation", {"(1,0,0)", "120"}))->view == PictureView{});
+}
+
+// On every generated sheet: no arc's plane seen within 17° of edge-on (the line
+// of sight at least 0.3 along the axis) and no vector drawn at less than a quarter of its length.
+TEST(RotationPicture, NoArcOrVectorIsSeenEdgeOn) {
+    int changed = 0;
+    const auto items = rotation_items();
+    for (const auto& item : items) {
+        const Problem& p = item.solution.problem;
+        SCOPED_TRACE(item.exercise.id + " " + canonical_key(p));
+        const auto picture = rotation_picture(item.solution);
+        ASSERT_TRUE(picture);
+        const Point3 eye = picture->view.towards_viewer();
+        // The line of sight projects to a point: it is the view's.
+        EXPECT_LT(std::hypot(picture->view.project(eye).x, picture->view.project(eye).y), 1e-12);
+        const Eigen::AngleAxisd turn(eigen_rotation(p));
+        if (turn.angle() > 1e-9) {
+            EXPECT_GE(std::abs(Eigen::Vector3d(eye.x, eye.y, eye.z).dot(turn.axis())), 0.3 - 1e-9);
+        }
+        for (const Eigen::Vector3d& v : {turned_vector(p), Eigen::Vector3d(eigen_rotation(p) * turned_vector(p))}) {
+            const Point2 q = picture->view.project({v.x(), v.y(), v.z()});
+            EXPECT_GE(std::hypot(q.x, q.y), 0.25 * v.norm() - 1e-9);
+        }
+        if (!(picture->view == PictureView{})) ++changed;
+    }
+    std::cout << "[ views ] " << changed << " of " << items.size() << " pictures in another view than the default\n";
 }

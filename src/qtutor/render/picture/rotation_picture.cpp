@@ -398,8 +398,46 @@ PictureCaption caption_of(const std::vector<Spelled>& pieces) {
     return c;
 }
 
+// How well a view shows the turn, from 0 (edge-on) to 1 (well enough): the arc's
+// plane, across the axis, must not be seen within about 17° of edge-on (the
+// ellipse at least 0.3 as wide as long), and neither vector foreshortened to
+// less than a quarter of its length.
+double view_score(const PictureView& view, const Turn& turn) {
+    const Point3 eye = view.towards_viewer();
+    double score = 1;
+    if (turn.axis && std::abs(turn.degrees) > 1e-9) score = std::min(score, std::abs(dot3(eye, *turn.axis)) / 0.3);
+    for (const Point3 v : {turn.before, turn.after}) {
+        const double l = length3(v);
+        if (l > 1e-12) score = std::min(score, length2(view.project(v)) / l / 0.25);
+    }
+    return std::min(score, 1.0);
+}
+
+// The default view when it shows the turn well; otherwise the nearest to it of
+// the views around z (30° steps either way, then from higher up) that does, or
+// the best of them.
+PictureView choose_view(const Turn& turn) {
+    PictureView best;
+    double best_score = view_score(best, turn);
+    for (const double elevation : {20.0, 35.0, 50.0}) {
+        for (const double offset : {0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 120.0, -120.0, 150.0, -150.0, 180.0}) {
+            if (best_score >= 1) return best;
+            const PictureView view{PictureView{}.azimuth + offset, elevation};
+            const double score = view_score(view, turn);
+            if (score > best_score) {
+                best = view;
+                best_score = score;
+            }
+        }
+    }
+    return best;
+}
+
 RotationPicture draw(const Turn& turn) {
     RotationPicture picture;
+    picture.view = choose_view(turn);
+    const PictureView& view = picture.view;
+    const auto on_page = [&view](const Point3& p) { return view.project(p); };
     const double before_length = length3(turn.before);
     picture.scale = before_length > 1e-12 ? vector_length / before_length : vector_length;
     const double s = picture.scale;
@@ -410,14 +448,14 @@ RotationPicture draw(const Turn& turn) {
     const std::array<Point3, 3> units{Point3{1, 0, 0}, Point3{0, 1, 0}, Point3{0, 0, 1}};
     const std::array<const char*, 3> axis_names{"x", "y", "z"};
     for (std::size_t k = 0; k < 3; ++k) {
-        const Point2 d = project(units[k]);
+        const Point2 d = on_page(units[k]);
         scene.line(PictureRole::CoordinateAxis, {-coordinate_axis_back * d, origin}, 0.012);
         scene.arrow(PictureRole::CoordinateAxis, {origin, coordinate_axis_length * d}, 0.02);
     }
 
     // The rotation axis, dashed, through the origin.
     if (turn.axis) {
-        const Point2 d = project(*turn.axis);
+        const Point2 d = on_page(*turn.axis);
         scene.arrow(PictureRole::RotationAxis, {-rotation_axis_back * d, rotation_axis_length * d}, 0.025, true,
                     length2(d) > 1e-9 ? std::optional<Point2>(d) : std::nullopt);
     }
@@ -442,20 +480,20 @@ RotationPicture draw(const Turn& turn) {
         const int segments = std::max(4, static_cast<int>(std::ceil(std::abs(sweep) / 4.0)));
         std::vector<Point2> points;
         for (int i = 0; i <= segments; ++i) {
-            points.push_back(project(center + turned(start - center, n, sweep * degree * i / segments)));
+            points.push_back(on_page(center + turned(start - center, n, sweep * degree * i / segments)));
         }
         const Point3 finish = center + turned(start - center, n, sweep * degree);
-        const Point2 tangent = project(std::copysign(1.0, sweep) * cross3(n, finish - center));
+        const Point2 tangent = on_page(std::copysign(1.0, sweep) * cross3(n, finish - center));
         scene.arrow(PictureRole::Arc, std::move(points), 0.025, false,
                     length2(tangent) > 1e-3 ? std::optional<Point2>(tangent) : std::nullopt);
         const Point3 middle = center + turned(start - center, n, sweep * degree / 2);
-        angle_at = project(middle);
-        angle_direction = project(middle - center);
+        angle_at = on_page(middle);
+        angle_direction = on_page(middle - center);
     }
 
     // The vectors before and after.
-    const Point2 before = s * project(turn.before);
-    const Point2 after = s * project(turn.after);
+    const Point2 before = s * on_page(turn.before);
+    const Point2 after = s * on_page(turn.after);
     scene.arrow(PictureRole::Before, {origin, before}, 0.04);
     scene.arrow(PictureRole::After, {origin, after}, 0.04);
 
@@ -463,12 +501,12 @@ RotationPicture draw(const Turn& turn) {
     scene.label(PictureRole::After, after, after, turn.after_name);
     scene.label(PictureRole::Before, before, before, turn.before_name);
     if (turn.axis) {
-        const Point2 d = project(*turn.axis);
+        const Point2 d = on_page(*turn.axis);
         scene.label(PictureRole::RotationAxis, rotation_axis_length * d, d, turn.axis_name, turn.axis_name.text != "axis");
     }
     if (angle_at) scene.label(PictureRole::Arc, *angle_at, *angle_direction, turn.angle, false);
     for (std::size_t k = 0; k < 3; ++k) {
-        const Point2 d = project(units[k]);
+        const Point2 d = on_page(units[k]);
         scene.label(PictureRole::CoordinateAxis, coordinate_axis_length * d, d, {axis_names[k], axis_names[k]});
     }
     scene.finish();
@@ -478,14 +516,21 @@ RotationPicture draw(const Turn& turn) {
 
 } // namespace
 
-Point2 project(const Point3& p) {
-    constexpr double azimuth = 30 * degree;
-    constexpr double elevation = 20 * degree;
-    const double right = -std::sin(azimuth) * p.x + std::cos(azimuth) * p.y;
-    const double up = -std::sin(elevation) * std::cos(azimuth) * p.x - std::sin(elevation) * std::sin(azimuth) * p.y +
-                      std::cos(elevation) * p.z;
+Point2 PictureView::project(const Point3& p) const {
+    const double a = azimuth * degree;
+    const double e = elevation * degree;
+    const double right = -std::sin(a) * p.x + std::cos(a) * p.y;
+    const double up = -std::sin(e) * std::cos(a) * p.x - std::sin(e) * std::sin(a) * p.y + std::cos(e) * p.z;
     return {right, up};
 }
+
+Point3 PictureView::towards_viewer() const {
+    const double a = azimuth * degree;
+    const double e = elevation * degree;
+    return {std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)};
+}
+
+Point2 project(const Point3& p) { return PictureView{}.project(p); }
 
 const char* role_name(PictureRole role) {
     switch (role) {

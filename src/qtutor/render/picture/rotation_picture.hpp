@@ -11,7 +11,8 @@
 
 // The picture of a rotation (the kinds of Picture::Rotation: rotation, rotate, matrix, rodrigues, exp):
 // the x, y, z axes, the rotation axis, a vector before and after the turn and
-// the arc of the turn, in one fixed 3-D view. The geometry is made here once,
+// the arc of the turn, in a 3-D view chosen so that the arc and the vectors are
+// not seen edge-on. The geometry is made here once,
 // as neutral 2-D shapes; svg_picture and tikz_picture only write them out.
 namespace qtutor {
 
@@ -26,9 +27,19 @@ struct Point3 {
     double z = 0;
 };
 
-// The fixed view: an orthographic projection seen from azimuth 30° and
-// elevation 20°, so that z points up, y to the right and x towards the viewer
+// An orthographic view with z up, seen from `azimuth` degrees about z (from
+// the x axis towards y) and `elevation` degrees above the xy plane. The default,
+// azimuth 30° and elevation 20°, shows y to the right and x towards the viewer
 // (down and to the left). One model unit gives at most one unit of the plane.
+struct PictureView {
+    double azimuth = 30;
+    double elevation = 20;
+    Point2 project(const Point3& p) const;
+    Point3 towards_viewer() const; // the unit vector from the origin to the eye
+    bool operator==(const PictureView&) const = default;
+};
+
+// The projection of the default view.
 Point2 project(const Point3& p);
 
 // What a shape shows; writers choose its colour from this, and SVG names it as
@@ -89,7 +100,8 @@ struct PictureCaption {
 // A finished picture: shapes in drawing order (later ones on top), in
 // centimetres, and the box they fit in.
 struct RotationPicture {
-    double scale = 1;  // centimetres per model unit: a vector v is drawn to scale·project(v)
+    PictureView view;  // the default, unless it sees the turn's arc or a vector nearly edge-on
+    double scale = 1;  // centimetres per model unit: a vector v is drawn to scale·view.project(v)
     Point2 min, max;   // the bounding box, labels and a margin included
     std::vector<PictureShape> shapes;
     PictureCaption caption;

@@ -38,7 +38,7 @@ void add_item_pictures(nlohmann::json& document, const SheetVariant& variant, Do
                     "![" + markdown_inline_text(picture->caption.text) + "](" + picture_file(solved.exercise) + ")";
                 item["picture_caption"] = picture->caption.markdown;
             } else {
-                item["picture"] = svg_picture(*picture, SvgPlacement::Inline);
+                item["picture"] = svg_picture(*picture, SvgPlacement::Inline, "picture-" + safe_file_name(solved.exercise.id));
                 item["picture_caption"] = html_text(picture->caption.text);
             }
         }

@@ -72,16 +72,17 @@ void write(std::string& out, const PictureLabel& label) {
 
 } // namespace
 
-std::string svg_picture(const RotationPicture& picture, SvgPlacement placement) {
+std::string svg_picture(const RotationPicture& picture, SvgPlacement placement, std::string_view name) {
     const double width = picture.max.x - picture.min.x;
     const double height = picture.max.y - picture.min.y;
+    const std::string title_id = html_text(std::string(name) + "-title");
     std::string out;
     if (placement == SvgPlacement::File) out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     out += fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"{}cm\" height=\"{}cm\" "
-                       "viewBox=\"{} {} {} {}\">\n",
+                       "viewBox=\"{} {} {} {}\" role=\"img\" aria-labelledby=\"{}\">\n",
                        picture_number(width), picture_number(height), picture_number(picture.min.x),
-                       picture_number(-picture.max.y), picture_number(width), picture_number(height));
-    out += "<title>" + html_text(picture.caption.text) + "</title>\n";
+                       picture_number(-picture.max.y), picture_number(width), picture_number(height), title_id);
+    out += "<title id=\"" + title_id + "\">" + html_text(picture.caption.text) + "</title>\n";
     for (const auto& shape : picture.shapes) {
         std::visit([&out](const auto& s) { write(out, s); }, shape);
     }

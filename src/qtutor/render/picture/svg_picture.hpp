@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "qtutor/render/picture/rotation_picture.hpp"
 
@@ -12,8 +13,10 @@ enum class SvgPlacement { File, Inline };
 // The picture as SVG 1.1: xmlns, viewBox in centimetres (y pointing down, so
 // a point (x, y) of the picture is written (x, −y)), width and height in cm,
 // the caption as <title>, then each shape as a <polyline>, <polygon> or <text>
-// whose class is its role ("vector-after"). No ids, so that several pictures
-// can share a page. Same picture, same bytes.
-std::string svg_picture(const RotationPicture& picture, SvgPlacement placement);
+// whose class is its role ("vector-after"). For screen readers the <svg> is
+// role="img", labelled by its <title>, whose id is `name` + "-title": pictures
+// that share a page need names of their own (the exercise's id). Same picture,
+// same bytes.
+std::string svg_picture(const RotationPicture& picture, SvgPlacement placement, std::string_view name = "picture");
 
 } // namespace qtutor
