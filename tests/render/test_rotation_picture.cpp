@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <numbers>
 #include <regex>
 #include <set>
@@ -529,4 +530,96 @@ TEST(RotationPicture, NoArcOrVectorIsSeenEdgeOn) {
         if (!(picture->view == PictureView{})) ++changed;
     }
     std::cout << "[ views ] " << changed << " of " << items.size() << " pictures in another view than the default\n";
+}
+
+// Issue 17: the labels lacked the arrows of the captions (u⃗, u⃗′, v⃗). SVG text
+// fonts lack U+20D7, so each vector's name gets a drawn arrow over its letter.
+TEST(RotationPicture, VectorNamesCarryTheirArrow) {
+    const auto picture = rotation_picture(solved("rotate", {"(0,0,1)", "90", "(1,0,0)"}));
+    ASSERT_TRUE(picture);
+    pugi::xml_document doc;
+    const pugi::xml_node svg = parse_svg(doc, svg_picture(*picture, SvgPlacement::File));
+    const auto arrows = svg_elements(svg, "path", "name-arrow");
+    int named = 0;
+    for (const auto& text : svg.children("text")) {
+        const std::string value = text.child_value();
+        if (value != "u" && value != "u′" && value != "v") continue;
+        ++named;
+        // The text's left edge and baseline, from its anchor (0.55 font sizes a character).
+        const double size = std::stod(text.attribute("font-size").value());
+        const double x = std::stod(text.attribute("x").value());
+        const double baseline = -std::stod(text.attribute("y").value());
+        const double width = 0.55 * size * (value == "u′" ? 2 : 1);
+        const std::string anchor = text.attribute("text-anchor").value();
+        const double left = anchor == "start" ? x : anchor == "end" ? x - width : x - width / 2;
+        // Exactly one arrow sits over the first letter: within its width, above its x-height.
+        int over = 0;
+        for (const auto& path : arrows) {
+            std::string d = path.attribute("d").value();
+            std::replace(d.begin(), d.end(), 'M', ' ');
+            std::replace(d.begin(), d.end(), 'L', ' ');
+            const auto points = svg_points(d);
+            ASSERT_EQ(points.size(), 5U) << d;
+            const SvgPoint from = points[0], to = points[1];
+            if (from.x >= left - 1e-3 && to.x <= left + 0.75 * size && std::abs(from.y - to.y) < 1e-9 &&
+                from.y > baseline + 0.5 * size && from.y < baseline + 1.0 * size && to.x > from.x) {
+                ++over;
+                EXPECT_STREQ(path.attribute("stroke").value(), text.attribute("fill").value()) << value;
+            }
+        }
+        EXPECT_EQ(over, 1) << value;
+    }
+    EXPECT_EQ(named, 3);
+    EXPECT_EQ(arrows.size(), 3U);
+    // TikZ sets the arrows itself.
+    const std::string tikz = tikz_picture(*picture);
+    EXPECT_NE(tikz.find("\\vec{u}'"), std::string::npos) << tikz;
+    EXPECT_EQ(tikz.find("name-arrow"), std::string::npos);
+}
+
+// Issue 17: labels sat on arrows. A label takes the first place around its
+// point that covers no line or arrow head, where there is one.
+TEST(RotationPicture, LabelsKeepClearOfTheLines) {
+    int labels = 0;
+    int covering = 0;
+    for (const auto& item : rotation_items()) {
+        const auto picture = rotation_picture(item.solution);
+        ASSERT_TRUE(picture);
+        std::vector<std::pair<SvgPoint, SvgPoint>> segments;
+        for (const auto& shape : picture->shapes) {
+            if (const auto* l = std::get_if<PictureLine>(&shape)) {
+                for (std::size_t i = 1; i < l->points.size(); ++i) {
+                    segments.push_back({{l->points[i - 1].x, l->points[i - 1].y}, {l->points[i].x, l->points[i].y}});
+                }
+            }
+        }
+        for (const auto& shape : picture->shapes) {
+            const auto* label = std::get_if<PictureLabel>(&shape);
+            if (label == nullptr || label->role == PictureRole::CoordinateAxis) continue;
+            ++labels;
+            // The box as the anchor places it; sampled densely, a segment through it shows.
+            const auto characters = std::count_if(label->text.begin(), label->text.end(),
+                                                  [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; });
+            const double w = 0.55 * picture_font_size * static_cast<double>(characters);
+            const double h = 1.1 * picture_font_size;
+            const std::map<LabelAnchor, std::pair<double, double>> fraction{
+                {LabelAnchor::Center, {0.5, 0.5}}, {LabelAnchor::North, {0.5, 1}},    {LabelAnchor::South, {0.5, 0}},
+                {LabelAnchor::East, {1, 0.5}},      {LabelAnchor::West, {0, 0.5}},     {LabelAnchor::NorthEast, {1, 1}},
+                {LabelAnchor::NorthWest, {0, 1}},   {LabelAnchor::SouthEast, {1, 0}}, {LabelAnchor::SouthWest, {0, 0}}};
+            const auto [fx, fy] = fraction.at(label->anchor);
+            const double x0 = label->at.x - fx * w + 0.02, y0 = label->at.y - fy * h + 0.02;
+            const double x1 = x0 + w - 0.04, y1 = y0 + h - 0.04;
+            bool crossed = false;
+            for (const auto& [a, b] : segments) {
+                for (int t = 0; t <= 50 && !crossed; ++t) {
+                    const double px = a.x + (b.x - a.x) * t / 50, py = a.y + (b.y - a.y) * t / 50;
+                    crossed = px > x0 && px < x1 && py > y0 && py < y1;
+                }
+            }
+            if (crossed) ++covering;
+        }
+    }
+    std::cout << "[ labels ] " << covering << " of " << labels << " labels cover a line\n";
+    EXPECT_GT(labels, 300);
+    EXPECT_LE(covering * 20, labels); // at most 5 %, where every place around the point is taken
 }

@@ -69,8 +69,8 @@ Spelled spell(const Expr& e) { return {print(e, Syntax::Unicode), print(e, Synta
 
 // A label's Unicode text without the combining arrow of u⃗: browsers draw SVG
 // text in one font, and the serif italics of many systems lack U+20D7 (an
-// empty box where the arrow should be). The colours and the caption say which
-// vector is which; TikZ keeps \vec.
+// empty box where the arrow should be), so the arrow is drawn as a line
+// instead (PictureLabel::arrow_over); TikZ keeps \vec.
 std::string without_arrows(std::string text) {
     const std::string arrow = "\u20D7";
     for (std::size_t at = text.find(arrow); at != std::string::npos; at = text.find(arrow, at)) text.erase(at, arrow.size());
@@ -279,6 +279,22 @@ struct Box {
     }
 };
 
+// Whether the segment from a to b crosses the box (Liang–Barsky clipping).
+bool crosses(const Box& box, Point2 a, Point2 b) {
+    double enter = 0;
+    double leave = 1;
+    const Point2 d = b - a;
+    const auto clip = [&](double towards, double room) {
+        if (std::abs(towards) < 1e-12) return room >= 0;
+        const double t = room / towards;
+        if (towards < 0) enter = std::max(enter, t);
+        else leave = std::min(leave, t);
+        return enter <= leave;
+    };
+    return clip(-d.x, a.x - box.min.x) && clip(d.x, box.max.x - a.x) && clip(-d.y, a.y - box.min.y) &&
+           clip(d.y, box.max.y - a.y);
+}
+
 Box label_box(const PictureLabel& label) {
     const double width = 0.55 * font_size * static_cast<double>(display_width(label.text));
     const double height = 1.1 * font_size;
@@ -334,21 +350,38 @@ public:
     void label(PictureRole role, Point2 point, Point2 direction, const Spelled& name, bool italic = true) {
         if (length2(direction) < 1e-9) direction = {1, 1};
         direction = (1 / length2(direction)) * direction;
-        std::optional<PictureLabel> first;
-        for (const double turn : {0.0, 40.0, -40.0, 80.0, -80.0, 120.0, -120.0, 180.0}) {
-            const Point2 d = rotated2(direction, turn);
-            PictureLabel candidate{role, point + label_gap * d, anchor_towards(d), without_arrows(name.text), name.latex,
-                                   italic};
-            const Box box = label_box(candidate);
-            const bool clear = std::none_of(m_boxes.begin(), m_boxes.end(), [&](const Box& b) { return b.overlaps(box); });
-            if (!first) first = candidate;
-            if (clear) {
-                first = candidate;
-                break;
+        // The first place clear of labels and lines (close to the point, then a
+        // little further out), else the first close one clear of labels.
+        std::optional<PictureLabel> chosen;
+        std::optional<PictureLabel> clear_of_labels;
+        std::optional<PictureLabel> clear_of_all;
+        for (const double gap : {label_gap, 2.5 * label_gap}) {
+            for (const double turn : {0.0, 40.0, -40.0, 80.0, -80.0, 120.0, -120.0, 180.0}) {
+                const Point2 d = rotated2(direction, turn);
+                PictureLabel candidate{role, point + gap * d, anchor_towards(d), without_arrows(name.text), name.latex,
+                                       italic, std::nullopt};
+                const Box box = label_box(candidate);
+                if (!chosen) chosen = candidate;
+                if (std::any_of(m_boxes.begin(), m_boxes.end(), [&](const Box& b) { return b.overlaps(box); })) continue;
+                if (!clear_of_labels) clear_of_labels = candidate;
+                if (!covers_a_line(box)) {
+                    clear_of_all = candidate;
+                    break;
+                }
             }
+            if (clear_of_all) break;
         }
-        m_boxes.push_back(label_box(*first));
-        m_labels.push_back(*first);
+        PictureLabel label = clear_of_all.value_or(clear_of_labels.value_or(*chosen));
+        const Box box = label_box(label);
+        if (name.text.find("\u20D7") != std::string::npos) {
+            // Over the first letter, at the box's top, leaning as italics do.
+            const double lean = italic ? 0.08 * font_size : 0;
+            const double y = box.min.y + 0.98 * font_size;
+            label.arrow_over = std::array<Point2, 2>{Point2{box.min.x + 0.08 * font_size + lean, y},
+                                                     Point2{box.min.x + 0.52 * font_size + lean, y}};
+        }
+        m_boxes.push_back(box);
+        m_labels.push_back(std::move(label));
     }
 
     // Labels go on top of every line.
@@ -376,6 +409,24 @@ public:
     }
 
 private:
+    // Whether any line or arrow head drawn so far passes through the box.
+    bool covers_a_line(const Box& box) const {
+        const auto crossed = [&box](const auto& points) {
+            for (std::size_t i = 1; i < points.size(); ++i) {
+                if (crosses(box, points[i - 1], points[i])) return true;
+            }
+            return false;
+        };
+        for (const auto& shape : m_picture.shapes) {
+            if (const auto* l = std::get_if<PictureLine>(&shape); l != nullptr && crossed(l->points)) return true;
+            if (const auto* h = std::get_if<PictureHead>(&shape)) {
+                const std::vector<Point2> outline{h->corners[0], h->corners[1], h->corners[2], h->corners[0]};
+                if (crossed(outline)) return true;
+            }
+        }
+        return false;
+    }
+
     RotationPicture& m_picture;
     std::vector<PictureLabel> m_labels;
     std::vector<Box> m_boxes;

@@ -85,6 +85,10 @@ struct PictureLabel {
     std::string text;
     std::string latex;
     bool italic = true; // a name (x, u⃗); an equation like θ = 90° is upright in SVG
+    // For a vector's name (u⃗′), the arrow over its first letter, from its left
+    // end to its point: SVG draws it as a line, since text fonts lack U+20D7;
+    // TikZ sets \vec from `latex` instead.
+    std::optional<std::array<Point2, 2>> arrow_over;
 };
 
 using PictureShape = std::variant<PictureLine, PictureHead, PictureLabel>;

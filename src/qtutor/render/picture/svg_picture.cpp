@@ -68,6 +68,16 @@ void write(std::string& out, const PictureLabel& label) {
                        role_name(label.role), picture_number(baseline.x), picture_number(-baseline.y),
                        picture_number(picture_font_size), label.italic ? " font-style=\"italic\"" : "",
                        text_anchor(label.anchor), colour(label.role), html_text(label.text));
+    if (label.arrow_over) {
+        // A shaft and a small open head, as \vec draws it; a path, not a polyline, so
+        // that the shapes of the picture's roles stay as they are.
+        const auto [from, to] = *label.arrow_over;
+        const double barb = 0.09 * picture_font_size / 0.35;
+        out += fmt::format("<path class=\"name-arrow\" d=\"M{} L{} M{} L{} L{}\" fill=\"none\" stroke=\"{}\" "
+                           "stroke-width=\"0.02\" stroke-linejoin=\"round\"/>\n",
+                           point(from), point(to), point({to.x - barb, to.y + 0.6 * barb}), point(to),
+                           point({to.x - barb, to.y - 0.6 * barb}), colour(label.role));
+    }
 }
 
 } // namespace
