@@ -320,13 +320,16 @@ TEST(OutputSafety, AStopSignalLeavesNoStaging) {
     const auto new_set = tree(dir / "new");
     std::mt19937 random(5);
     int stopped = 0;
-    for (int attempt = 0; attempt < 3; ++attempt) {
+    // Each signal in turn, until one has stopped a run (a run on a loaded machine
+    // may finish before the signal comes; the next attempt signals it sooner).
+    for (int attempt = 0; attempt < 15 && (attempt < 3 || stopped == 0); ++attempt) {
         const int number = std::array{SIGTERM, SIGINT, SIGHUP}[attempt % 3];
         const fs::path out = dir / ("out" + std::to_string(attempt));
         fs::copy(dir / "old", out, fs::copy_options::recursive);
         Child run(sheet_args(roster, 2, out, true), dir / "term");
+        const double late = attempt < 3 ? 0.8 : 0.8 / attempt;
         std::this_thread::sleep_for(std::chrono::duration_cast<std::chrono::microseconds>(run_time) *
-                                    std::uniform_real_distribution<double>(0.2, 0.8)(random));
+                                    std::uniform_real_distribution<double>(0.2 * late / 0.8, late)(random));
         run.signal(number);
         const int status = run.wait();
         EXPECT_TRUE(status == 0 || status == 128 + number) << status << run.err();
