@@ -102,6 +102,7 @@ find_package(valijson REQUIRED)
 set(QTUTOR_TEST_DOCUMENTS_SOURCES
   render/test_answer_key_json.cpp
   render/test_html_documents.cpp
+  render/test_matrix_spacing.cpp
   render/test_prompt_renderer.cpp
   render/test_sheet_documents.cpp
   render/test_sheet_job.cpp

@@ -137,16 +137,23 @@ private:
             throw std::logic_error("expression tree: a matrix whose cells do not fill its rows");
         }
         const std::string environment = node.bars ? "vmatrix" : "bmatrix";
+        std::vector<std::string> cells;
+        for (std::size_t i = 0; i < node.children.size(); ++i) cells.push_back(print(child(node, i), false).text);
+        // Rows of fractions get room between them: at the default spacing a row's
+        // denominators touch the next row's numerators (in LaTeX and KaTeX alike).
+        const bool tall = std::any_of(cells.begin(), cells.end(),
+                                      [](const std::string& cell) { return cell.find("\\frac") != std::string::npos; });
+        const char* row_break = tall ? " \\\\[1ex] " : " \\\\ ";
         std::string out = "\\begin{" + environment + "} ";
         for (int r = 0; r < node.rows; ++r) {
-            if (r > 0) out += " \\\\ ";
+            if (r > 0) out += row_break;
             for (int c = 0; c < node.columns; ++c) {
                 if (c > 0) out += " & ";
-                out += print(child(node, static_cast<std::size_t>(r * node.columns + c)), false).text;
+                out += cells[static_cast<std::size_t>(r * node.columns + c)];
             }
         }
         if (node.sign_row) {
-            out += " \\\\ ";
+            out += row_break;
             for (int c = 0; c < node.columns; ++c) out += std::string(c > 0 ? " & " : "") + (c % 2 == 0 ? "+" : "-");
         }
         return {out + " \\end{" + environment + "}"};
