@@ -1,7 +1,8 @@
 #include "qtutor/core/generate/exercise_generator.hpp"
 
-#include <bit>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <set>
 #include <stdexcept>
 
@@ -32,9 +33,12 @@ void require_exact_answer(const Problem& candidate) {
 void append_key(std::string& key, const Number& n) {
     if (!n.is_exact()) {
         // The bits of the double: exact, and the same text on every machine.
+        // (memcpy, not std::bit_cast: emscripten 3.1.6's libc++ lacks it.)
+        const double value = n.to_double();
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &value, sizeof bits);
         char buffer[24];
-        std::snprintf(buffer, sizeof buffer, "~%016llx",
-                      static_cast<unsigned long long>(std::bit_cast<std::uint64_t>(n.to_double())));
+        std::snprintf(buffer, sizeof buffer, "~%016llx", static_cast<unsigned long long>(bits));
         key += buffer;
         return;
     }
