@@ -33,6 +33,7 @@ set(QTUTOR_RENDER_PICTURE_SOURCES
 )
 
 set(QTUTOR_RENDER_SHEET_SOURCES
+  sheet/item_section.cpp
   sheet/katex_assets.cpp
   sheet/moodle_xml.cpp
   sheet/sheet_documents.cpp

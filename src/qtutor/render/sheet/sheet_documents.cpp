@@ -239,10 +239,6 @@ json variant_data(const SheetHeader& header, const SheetVariant& variant, Docume
 
 } // namespace
 
-std::string item_section(const Exercise& exercise) {
-    return exercise.section.empty() ? section_of(exercise.problem.kind).slug : exercise.section;
-}
-
 std::string render_worksheet(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
                              const TemplateSet& templates, const PrintOptions& options) {
     return templates.render(template_name(format, "worksheet"),
