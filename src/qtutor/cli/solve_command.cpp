@@ -13,10 +13,6 @@
 
 namespace qtutor::cli {
 
-// Places of a decimal answer that does not terminate: more than the 4 of an
-// approximate step, since the operands' own digits say the user wants them.
-constexpr int decimal_answer_places = 6;
-
 std::string shell_quoted_operands(std::string_view operands) {
     // Brackets, parentheses and < > mean something to the shell: quote them.
     std::string out;
@@ -71,12 +67,7 @@ int run_solve(const SolveOptions& options, std::ostream& out) {
     }
     const Solution solution = solve(read_problem(*kind, options.operands));
 
-    PrintOptions print_options;
-    print_options.rationalize = options.rationalize;
-    if (solution.problem.written_in_decimals && !options.fractions) {
-        print_options.decimal_numbers = true;
-        print_options.decimals = decimal_answer_places;
-    }
+    const PrintOptions print_options = solve_print_options(solution, options.rationalize, options.fractions);
     if (options.format == "json") {
         out << solution_json(solution, print_options).dump(2) << '\n';
     } else if (options.format == "md") {
