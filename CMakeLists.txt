@@ -51,6 +51,13 @@ if(QTUTOR_WERROR)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+
+# Under emscripten's toolchain (the wasm preset) only the WebAssembly module is built.
+if(EMSCRIPTEN)
+  include(wasm)
+  return()
+endif()
+
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -76,6 +83,7 @@ add_subdirectory(src/qtutor/core)
 add_subdirectory(src/qtutor/catalog)
 add_subdirectory(src/qtutor/render)
 add_subdirectory(src/qtutor/cli)
+add_subdirectory(src/qtutor/wasm)
 add_subdirectory(fuzz)
 if(QTUTOR_BENCHMARKS)
   add_subdirectory(benchmarks)
