@@ -173,3 +173,6 @@ add_test(NAME schema_validators COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/schema
                                         "${PROJECT_SOURCE_DIR}/schemas/answer-key.v1.schema.json" "${QTUTOR_NPM_DIR}"
                                         "${PROJECT_SOURCE_DIR}/examples/roster.csv")
 set_tests_properties(schema_validators PROPERTIES FIXTURES_REQUIRED schema_tools SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The WebAssembly module against the native program (tests/wasm/CMakeLists.txt).
+add_subdirectory(wasm)
