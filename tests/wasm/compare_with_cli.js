@@ -1,12 +1,14 @@
 // The module's check and steps against the qtutor binary, for every item of a
 // sheet's JSON answer key: core.check(item, answer) must be what `qtutor check
-// --format json` prints (its "text" what it prints without --format json), and
+// --format json` prints, member for member and number for number (its "text"
+// byte for byte what it prints without --format json), and
 // core.steps(item).text what `qtutor solve KIND OPERANDS` prints.
 //   node compare_with_cli.js MODULE.js QTUTOR_BINARY answer-key.json
 'use strict';
 const fs = require('fs');
 const path = require('path');
 const {spawnSync} = require('child_process');
+const {isDeepStrictEqual} = require('util');
 
 const fail = (message) => { console.error('FAIL: ' + message); process.exit(1); };
 
@@ -30,7 +32,7 @@ async function main() {
       const text = mine.text;
       delete mine.text;
       const json = qtutor(binary, ['check', '--key', keyPath, '--item', item.id, '--answer', answer, '--format', 'json']);
-      if (JSON.stringify(mine, null, 2) + '\n' !== json) {
+      if (!isDeepStrictEqual(mine, JSON.parse(json))) {
         fail(`check of ${item.id}, answer ${JSON.stringify(answer)}:\nwasm ${JSON.stringify(mine)}\nqtutor ${json}`);
       }
       if (mine.verdict !== 'invalid') {
