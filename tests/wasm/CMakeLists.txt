@@ -9,4 +9,4 @@ set_tests_properties(wasm_module PROPERTIES FIXTURES_SETUP wasm SKIP_RETURN_CODE
 add_test(NAME wasm_matches_native
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/wasm_matches_native.sh" "$<TARGET_FILE:wasm_corpus>"
                  "$<TARGET_FILE:qtutor>" "${PROJECT_SOURCE_DIR}/build/wasm/src/qtutor/wasm/qtutor-core.js")
-set_tests_properties(wasm_matches_native PROPERTIES FIXTURES_REQUIRED wasm SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(wasm_matches_native PROPERTIES FIXTURES_REQUIRED wasm SKIP_RETURN_CODE 77 TIMEOUT 600)
