@@ -6,13 +6,14 @@ set(QTUTOR_TEMPLATE_FILES
   html/style.mustache
   html/worksheet.mustache
   md/answer-key.mustache
+  md/class-key.mustache
   md/worksheet.mustache
   tex/answer-key.mustache
+  tex/class-key.mustache
   tex/header.mustache
   tex/preamble.mustache
   tex/worksheet-body.mustache
   tex/worksheet.mustache
-  tex/worksheets.mustache
 )
 
 set(generated "${CMAKE_CURRENT_BINARY_DIR}/template_files.cpp")

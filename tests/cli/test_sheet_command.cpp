@@ -1,4 +1,5 @@
 // `qtutor sheet` as a teacher runs it: the real binary, the files it writes.
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -79,7 +80,7 @@ TEST(SheetCommand, WritesTheFilesOfOneSheet) {
     std::set<std::string> names;
     for (const auto& [name, text] : files) names.insert(name);
     // The Markdown key's pictures of the rotation sections' exercises (two each) come along.
-    EXPECT_EQ(names, (std::set<std::string>{"answer-key.json", "answer-key.md", "answer-key.tex", "worksheet.md",
+    EXPECT_EQ(names, (std::set<std::string>{"answer-key.json", "answer-key.md", "answer-key.tex", "class-key.md", "worksheet.md",
                                             "worksheet.tex", "pictures/exponential-1.svg", "pictures/exponential-2.svg",
                                             "pictures/matrix-1.svg", "pictures/matrix-2.svg", "pictures/rotate-1.svg",
                                             "pictures/rotate-2.svg", "pictures/rotation-1.svg",
@@ -93,7 +94,7 @@ TEST(SheetCommand, SameSeedGivesByteIdenticalFiles) {
     ASSERT_EQ(sheet({"--out", a.string(), "--seed", "42", "--students", roster.string()}).status, 0);
     ASSERT_EQ(sheet({"--out", b.string(), "--seed", "42", "--students", roster.string()}).status, 0);
     const auto ta = tree(a);
-    ASSERT_EQ(ta.size(), 25U); // 2 students × (4 documents + 8 pictures) + the JSON key
+    ASSERT_EQ(ta.size(), 26U); // 2 students × (4 documents + 8 pictures) + the JSON key
     EXPECT_EQ(ta, tree(b));
 }
 
@@ -114,7 +115,7 @@ TEST(SheetCommand, WritesWhatTheSheetJobMakes) {
     options.header = qtutor::SheetHeader{"Quaternions: homework", "Ünï", "", ""};
     qtutor::MemorySheetSink sink;
     // 2 students × (2 documents + 1 picture) + the key
-    EXPECT_EQ(qtutor::run_sheet_job({{"s1", "Ana"}, {"s2", "Wei"}}, options, sink), 7U);
+    EXPECT_EQ(qtutor::run_sheet_job({{"s1", "Ana"}, {"s2", "Wei"}}, options, sink), 8U);
     EXPECT_EQ(tree(out), sink.files());
 }
 
@@ -214,6 +215,122 @@ TEST(SheetCommand, HostileNamesComeOutAsWritten) {
                 << text.out.substr(0, 600);
         }
     }
+}
+
+namespace {
+
+// pdfinfo's page count of a PDF, or -1.
+int page_count(const fs::path& pdf) {
+    const auto info = run_process("/usr/bin/pdfinfo", {pdf.string()});
+    const std::size_t at = info.out.find("Pages:");
+    return at == std::string::npos ? -1 : std::stoi(info.out.substr(at + 6));
+}
+
+// The text of each page of a PDF (pdftotext ends every page with a form feed).
+std::vector<std::string> page_texts(const fs::path& pdf) {
+    const std::string text = run_process("/usr/bin/pdftotext", {pdf.string(), "-"}).out;
+    std::vector<std::string> pages;
+    std::size_t from = 0;
+    for (std::size_t ff = text.find('\f'); ff != std::string::npos; ff = text.find('\f', from)) {
+        pages.push_back(text.substr(from, ff - from));
+        from = ff + 1;
+    }
+    return pages;
+}
+
+std::string without_spaces(std::string text) {
+    std::erase_if(text, [](unsigned char c) { return std::isspace(c) != 0; });
+    return text;
+}
+
+} // namespace
+
+// One real class in PDF (pdflatex twice per student, once to join each class
+// file, once for the class key), and one student with a one-page sheet as an exam.
+TEST(SheetCommand, ClassPdfsPadEachStudentToAnEvenPageCountAndTheClassKeyHasEveryAnswer) {
+    QTUTOR_REQUIRE_TOOL(have_program("pdflatex"), "pdflatex");
+    QTUTOR_REQUIRE_TOOL(have_program("pdfinfo") && have_program("pdftotext"), "pdfinfo and pdftotext");
+    const fs::path out = fresh_folder("class-pdfs");
+    const fs::path roster = write_roster("class-pdfs", "id,name\ns01,Ana García\ns02,Wei Chen\ns03,Seán O'Brien\ns04,Zoë Müller\n");
+    const auto r = sheet({"--out", out.string(), "--students", roster.string(), "--sections", "norm,product,rotation,matrix",
+                          "--count", "1", "--seed", "7", "--formats", "md,pdf,json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json key = json::parse(read_file(out / "answer-key.json"));
+    const auto& variants = key.at("variants");
+    ASSERT_EQ(variants.size(), 4U);
+
+    for (const std::string document : {"worksheet", "answer-key"}) {
+        SCOPED_TRACE(document);
+        const std::vector<std::string> pages = page_texts(out / (document + "s.pdf"));
+        std::size_t expected = 0;
+        bool some_odd = false;
+        for (const auto& variant : variants) {
+            const std::string id = variant.at("student").at("id");
+            const int own = page_count(out / id / (document + ".pdf"));
+            ASSERT_GT(own, 0);
+            some_odd = some_odd || own % 2 == 1;
+            // Each student starts on an odd page of the whole: the front of a sheet.
+            ASSERT_LT(expected, pages.size());
+            EXPECT_NE(pages[expected].find(variant.at("student").at("name").get<std::string>()), std::string::npos)
+                << id << " on page " << expected + 1;
+            if (own % 2 == 1) {
+                EXPECT_EQ(without_spaces(pages[expected + static_cast<std::size_t>(own)]), "") << "after " << id;
+            }
+            expected += static_cast<std::size_t>(own + own % 2);
+        }
+        EXPECT_EQ(page_count(out / (document + "s.pdf")), static_cast<int>(expected));
+        EXPECT_EQ(pages.size(), expected);
+        if (document == "answer-key") {
+            EXPECT_TRUE(some_odd) << "no key to pad: the test shows nothing";
+        }
+    }
+    // Not an exam: the worksheets print the sections' rules.
+    EXPECT_NE(page_texts(out / "worksheets.pdf")[0].find("are different quantities"), std::string::npos);
+
+    // The class key: every student and item, the answer as answer.text of the JSON key.
+    const std::string md = read_file(out / "class-key.md");
+    const std::string pdf_text = without_spaces(run_process("/usr/bin/pdftotext", {(out / "class-key.pdf").string(), "-"}).out);
+    std::size_t md_at = 0;
+    std::size_t pdf_at = 0;
+    for (const auto& variant : variants) {
+        const std::string id = variant.at("student").at("id");
+        const std::string name = variant.at("student").at("name");
+        md_at = md.find("## " + id + " " + name + "\n", md_at);
+        ASSERT_NE(md_at, std::string::npos) << id << "\n" << md;
+        pdf_at = pdf_text.find(without_spaces(id + name), pdf_at);
+        ASSERT_NE(pdf_at, std::string::npos) << id << "\n" << pdf_text;
+        int number = 0;
+        for (const auto& item : variant.at("items")) {
+            const std::string item_id = item.at("id");
+            const std::string answer = item.at("answer").at("text");
+            const std::string line = "| " + std::to_string(++number) + " | " + item_id + " | " +
+                                     std::to_string(item.at("points").get<int>()) + " | `" + answer + "` |\n";
+            md_at = md.find(line, md_at);
+            EXPECT_NE(md_at, std::string::npos) << line;
+            pdf_at = pdf_text.find(std::to_string(number) + item_id + std::to_string(item.at("points").get<int>()), pdf_at);
+            EXPECT_NE(pdf_at, std::string::npos) << item_id;
+            // Typeset math reads back in one piece only where it is a plain number: the norm's.
+            if (item.at("kind") == "norm") {
+                const std::string value = without_spaces(answer.substr(answer.find("= ") + 2));
+                EXPECT_NE(pdf_text.find(value, pdf_at), std::string::npos) << value;
+            }
+        }
+    }
+
+    // One student, one page, as an exam: padded to two, the instructions instead of the rules.
+    const fs::path one = fresh_folder("class-pdfs-one");
+    const fs::path single = write_roster("class-pdfs-one", "id,name\nx1,Ada Lovelace\n");
+    const auto r1 = sheet({"--out", one.string(), "--students", single.string(), "--sections", "norm", "--count", "1",
+                           "--formats", "pdf", "--exam"});
+    ASSERT_EQ(r1.status, 0) << r1.err;
+    EXPECT_EQ(page_count(one / "x1/worksheet.pdf"), 1);
+    EXPECT_EQ(page_count(one / "worksheets.pdf"), 2);
+    EXPECT_EQ(page_count(one / "answer-keys.pdf"), 2 * ((page_count(one / "x1/answer-key.pdf") + 1) / 2));
+    const std::vector<std::string> exam_pages = page_texts(one / "worksheets.pdf");
+    ASSERT_EQ(exam_pages.size(), 2U);
+    EXPECT_NE(exam_pages[0].find("Exam: work alone"), std::string::npos) << exam_pages[0];
+    EXPECT_EQ(exam_pages[0].find("are different quantities"), std::string::npos) << exam_pages[0];
+    EXPECT_TRUE(fs::exists(one / "class-key.pdf"));
 }
 
 TEST(SheetCommand, MalformedRostersNameTheLineAndWriteNothing) {

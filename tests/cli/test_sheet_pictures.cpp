@@ -52,9 +52,9 @@ TEST(SheetPictures, RotateVectorAfterIsWhereSolveRotatePutsIt) {
     const auto r = qtutor_run({"sheet", "--sections", "rotate,rotation", "--count", "3", "--seed", "11", "--difficulty",
                                "hard", "--formats", "md,tex,json", "--out", out.string()});
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.err.find("wrote 11 file(s)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("wrote 12 file(s)"), std::string::npos) << r.err;
     EXPECT_EQ(files_under(out), (std::vector<std::string>{
-                                    "answer-key.json", "answer-key.md", "answer-key.tex", "pictures/rotate-1.svg",
+                                    "answer-key.json", "answer-key.md", "answer-key.tex", "class-key.md", "pictures/rotate-1.svg",
                                     "pictures/rotate-2.svg", "pictures/rotate-3.svg", "pictures/rotation-1.svg",
                                     "pictures/rotation-2.svg", "pictures/rotation-3.svg", "worksheet.md",
                                     "worksheet.tex"}));
@@ -104,7 +104,7 @@ TEST(SheetPictures, NoPicturesLeavesThemOut) {
                                out.string(), "--no-pictures", "-q"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(files_under(out),
-              (std::vector<std::string>{"answer-key.md", "answer-key.tex", "worksheet.md", "worksheet.tex"}));
+              (std::vector<std::string>{"answer-key.md", "answer-key.tex", "class-key.md", "worksheet.md", "worksheet.tex"}));
     EXPECT_EQ(read(out / "answer-key.md").find("pictures/"), std::string::npos);
     EXPECT_EQ(read(out / "answer-key.tex").find("tikz"), std::string::npos);
 }
@@ -129,7 +129,7 @@ TEST(SheetPictures, RosterGetsPicturesPerStudentAndKeepsExistingOnes) {
     const auto r = qtutor_run(forced);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(files_under(sheet),
-              (std::vector<std::string>{"s1/answer-key.md", "s1/pictures/matrix-1.svg", "s1/pictures/matrix-2.svg",
+              (std::vector<std::string>{"class-key.md", "s1/answer-key.md", "s1/pictures/matrix-1.svg", "s1/pictures/matrix-2.svg",
                                         "s1/worksheet.md", "s2/answer-key.md", "s2/pictures/matrix-1.svg",
                                         "s2/pictures/matrix-2.svg", "s2/worksheet.md"}));
     EXPECT_EQ(read(sheet / "s2" / "pictures" / "matrix-2.svg").rfind("<?xml", 0), 0U);

@@ -5,9 +5,12 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "qtutor/catalog/phrase_catalog.hpp"
 #include "qtutor/core/base/errors.hpp"
+#include "qtutor/render/print/answer_display.hpp"
 #include "qtutor/render/solution/latex_renderer.hpp"
 #include "qtutor/render/solution/markdown_renderer.hpp"
 #include "qtutor/render/solution/prompt_renderer.hpp"
@@ -92,7 +95,9 @@ TEST(SheetDocuments, SameInputsGiveIdenticalBytes) {
     }
     const std::vector<SheetVariant> variants{make_variant(Difficulty::Easy, 1, 1, Student{"a", "A"}),
                                              make_variant(Difficulty::Easy, 2, 1, Student{"b", "B"})};
-    EXPECT_EQ(render_combined_worksheets(header, variants, templates), render_combined_worksheets(header, variants, templates));
+    for (const DocumentFormat format : {DocumentFormat::Markdown, DocumentFormat::Latex}) {
+        EXPECT_EQ(render_class_key(header, variants, format, templates), render_class_key(header, variants, format, templates));
+    }
 }
 
 TEST(SheetDocuments, MarkdownWorksheetHasHeaderLinesAndNumberedExercises) {
@@ -168,7 +173,7 @@ TEST(SheetDocuments, HostileTextIsEscapedForLatex) {
     const SheetVariant variant = hostile_variant();
     for (const std::string& tex : {render_worksheet(hostile_header(), variant, DocumentFormat::Latex, templates),
                                    render_answer_key(hostile_header(), variant, DocumentFormat::Latex, templates),
-                                   render_combined_worksheets(hostile_header(), {variant, variant}, templates)}) {
+                                   render_class_key(hostile_header(), {variant, variant}, DocumentFormat::Latex, templates)}) {
         EXPECT_EQ(tex.find("\\input"), std::string::npos);
         const std::string escaped = "O\\textquotesingle{}Brien \\& Co. \\textbackslash{}input\\{x\\} \\$50 \\#1 50\\% "
                                     "\\textasciitilde{}\\_\\textasciicircum{}\\{\\}";
@@ -221,7 +226,7 @@ TEST(SheetDocuments, HostileLatexCompilesAndPrintsTheNameAsWritten) {
     for (const auto& [stem, tex] : std::vector<std::pair<std::string, std::string>>{
              {"hostile-worksheet", render_worksheet(hostile_header(), variant, DocumentFormat::Latex, templates)},
              {"hostile-answer-key", render_answer_key(hostile_header(), variant, DocumentFormat::Latex, templates)},
-             {"hostile-worksheets", render_combined_worksheets(hostile_header(), {variant, variant}, templates)}}) {
+             {"hostile-class-key", render_class_key(hostile_header(), {variant, variant}, DocumentFormat::Latex, templates)}}) {
         SCOPED_TRACE(stem);
         const auto run = qtutor::testing::compile_latex(*program, tex, stem);
         ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
@@ -234,49 +239,82 @@ TEST(SheetDocuments, HostileLatexCompilesAndPrintsTheNameAsWritten) {
     }
 }
 
-TEST(SheetDocuments, CombinedWorksheetsGiveEachStudentTheirOwnPages) {
+TEST(SheetDocuments, ClassKeyHasEveryStudentAndAnAnswerLinePerExercise) {
     const TemplateSet templates = TemplateSet::built_in();
     const std::vector<Student> students{{"s1", "Ada"}, {"s2", "Grace"}, {"s3", "Emmy"}};
     std::vector<SheetVariant> variants;
     for (std::size_t i = 0; i < students.size(); ++i) {
-        variants.push_back(make_variant(Difficulty::Medium, 100 + i, 1, students[i], {"norm", "product"}));
+        variants.push_back(make_variant(Difficulty::Medium, 100 + i, 1, students[i], {"norm", "product", "matrix"}));
     }
-    const std::string tex = render_combined_worksheets(sample_header(), variants, templates);
+    const std::string md = render_class_key(sample_header(), variants, DocumentFormat::Markdown, templates);
+    const std::string tex = render_class_key(sample_header(), variants, DocumentFormat::Latex, templates);
     EXPECT_EQ(count_of(tex, "\\begin{document}"), 1U);
-    EXPECT_EQ(count_of(tex, "\\setcounter{page}{1}"), 3U);
+    std::size_t md_at = 0;
+    std::size_t tex_at = 0;
     for (std::size_t i = 0; i < students.size(); ++i) {
-        EXPECT_EQ(count_of(tex, "Name: " + students[i].name + "\\par\nStudent ID: " + students[i].id + "\\par"), 1U);
-        // Each student's own exercises, not another's.
-        const std::size_t begins = tex.find("Name: " + students[i].name);
-        const std::size_t ends = i + 1 < students.size() ? tex.find("Name: " + students[i + 1].name) : tex.size();
-        const std::string pages = tex.substr(begins, ends - begins);
-        for (const auto& item : variants[i].items) {
-            EXPECT_NE(pages.find(render_prompt(item.exercise, PromptSyntax::Latex)), std::string::npos);
+        // The students in roster order, each under a heading of their own.
+        md_at = md.find("## " + students[i].id + " " + students[i].name + "\n", md_at);
+        ASSERT_NE(md_at, std::string::npos) << md;
+        tex_at = tex.find("\\section*{ " + students[i].id + " " + students[i].name + " }", tex_at);
+        ASSERT_NE(tex_at, std::string::npos) << tex;
+        for (std::size_t n = 0; n < variants[i].items.size(); ++n) {
+            const SolvedExercise& item = variants[i].items[n];
+            const Expr answer = answer_expression(item.solution.answer);
+            // Number, id, points and the final answer, as the answer keys write it (no steps).
+            const std::string md_line = fmt::format("| {} | {} | {} | `{}` |\n", n + 1, item.exercise.id, item.points,
+                                                    print(answer, Syntax::Unicode));
+            md_at = md.find(md_line, md_at);
+            EXPECT_NE(md_at, std::string::npos) << md_line << md;
+            const std::string tex_id = std::regex_replace(item.exercise.id, std::regex("-"), "-{}"); // no en dash
+            const std::string tex_line = fmt::format("{}&{}&{}&{{ ${}$ }}\\\\\n", n + 1, tex_id, item.points,
+                                                     print(answer, Syntax::Latex));
+            tex_at = tex.find(tex_line, tex_at);
+            EXPECT_NE(tex_at, std::string::npos) << tex_line << tex;
         }
-        EXPECT_EQ(count_of(pages, "\\textbf{Exercise "), variants[i].items.size());
     }
-    const auto program = pdflatex();
-    QTUTOR_REQUIRE_TOOL(program.has_value(), "pdflatex");
-    const auto run = qtutor::testing::compile_latex(*program, tex, "combined-worksheets");
-    ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
-    if (const auto text = qtutor::testing::pdf_text(run.pdf)) {
-        // One student after the other, each from a new page (pdftotext ends pages with a form feed).
-        std::size_t at = 0;
-        for (const auto& s : students) {
-            at = text->find("Name: " + s.name, at);
-            ASSERT_NE(at, std::string::npos) << s.name;
+    EXPECT_EQ(count_of(md, "\n| "), 3U * (1U + 3U)); // a header row and a row per exercise each, no steps
+    EXPECT_EQ(md.find("Step"), std::string::npos);
+    EXPECT_THROW((void)render_class_key(sample_header(), variants, DocumentFormat::Html, templates), std::invalid_argument);
+}
+
+TEST(SheetDocuments, AnExamWorksheetHasTheInstructionsAndNoRules) {
+    const TemplateSet templates = TemplateSet::built_in();
+    const SheetVariant variant = make_variant(Difficulty::Easy, 5, 1, Student{"s1", "Ada"}, {"norm", "rotate"});
+    SheetHeader exam = sample_header();
+    exam.exam = true;
+    const std::string instructions(phrase("sheet.exam_instructions"));
+    for (const DocumentFormat format : {DocumentFormat::Markdown, DocumentFormat::Latex, DocumentFormat::Html}) {
+        SCOPED_TRACE(static_cast<int>(format));
+        const std::string normal = render_worksheet(sample_header(), variant, format, templates);
+        const std::string exam_sheet = render_worksheet(exam, variant, format, templates);
+        // The chapter's formulas: the norm's sum of squares, the rotation v' = q v q~.
+        for (const std::string formula : {"x^2 + y^2 + z^2", "is the vector part of"}) {
+            EXPECT_NE(normal.find(formula), std::string::npos) << formula;
+            EXPECT_EQ(exam_sheet.find(formula), std::string::npos) << formula;
         }
-        EXPECT_GE(count_of(*text, "\f"), students.size());
+        std::string line = instructions; // LaTeX escapes the commas, which the preamble makes active
+        if (format == DocumentFormat::Latex) line = std::regex_replace(line, std::regex(","), ",{}");
+        EXPECT_EQ(normal.find(line), std::string::npos);
+        EXPECT_EQ(count_of(exam_sheet, line), 1U);
+        // The exercises are the same.
+        for (const auto& item : variant.items) {
+            const std::string prompt = render_prompt(item.exercise, format == DocumentFormat::Latex ? PromptSyntax::Latex
+                                                                    : format == DocumentFormat::Html ? PromptSyntax::Html
+                                                                                                      : PromptSyntax::Markdown);
+            EXPECT_NE(exam_sheet.find(prompt), std::string::npos);
+        }
+        // The answer key, for the teacher, keeps its rules.
+        EXPECT_EQ(render_answer_key(exam, variant, format, templates), render_answer_key(sample_header(), variant, format, templates));
     }
 }
 
 TEST(TemplateSet, BuiltInTemplatesParseAndAreListed) {
     const TemplateSet templates = TemplateSet::built_in();
     const std::vector<std::string> expected{"html/answer-key.mustache", "html/script.mustache",     "html/style.mustache",
-                                            "html/worksheet.mustache",  "md/answer-key.mustache",   "md/worksheet.mustache",
-                                            "tex/answer-key.mustache",
-                                            "tex/header.mustache",    "tex/preamble.mustache",     "tex/worksheet-body.mustache",
-                                            "tex/worksheet.mustache", "tex/worksheets.mustache"};
+                                            "html/worksheet.mustache",  "md/answer-key.mustache",   "md/class-key.mustache",
+                                            "md/worksheet.mustache",    "tex/answer-key.mustache",  "tex/class-key.mustache",
+                                            "tex/header.mustache",      "tex/preamble.mustache",    "tex/worksheet-body.mustache",
+                                            "tex/worksheet.mustache"};
     EXPECT_EQ(templates.names(), expected);
     for (const auto& name : expected) {
         EXPECT_EQ(templates.origin(name), "built-in");

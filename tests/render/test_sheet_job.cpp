@@ -38,6 +38,13 @@ std::string fake_pdf(std::string_view latex, std::string_view file) {
     return "%PDF " + std::string(file) + "\n" + std::string(latex);
 }
 
+// Stands for the joiner: the parts one after the other, behind a line naming the file.
+std::string fake_join(const std::vector<std::string>& pdfs, std::string_view file) {
+    std::string out = "%JOINED " + std::string(file) + "\n";
+    for (const std::string& pdf : pdfs) out += pdf;
+    return out;
+}
+
 std::set<std::string> names_of(const std::map<std::string, std::string>& files) {
     std::set<std::string> names;
     for (const auto& [name, bytes] : files) names.insert(name);
@@ -49,7 +56,7 @@ std::set<std::string> names_of(const std::map<std::string, std::string>& files) 
 TEST(SheetJob, TwoStudentsInMarkdownAndJsonGetTheirFilesAndTheClassKey) {
     MemorySheetSink sink;
     const std::size_t count = run_sheet_job(two_students, options_for({SheetFormat::Markdown, SheetFormat::Json}), sink);
-    std::set<std::string> expected{"answer-key.json"};
+    std::set<std::string> expected{"answer-key.json", "class-key.md"};
     for (const std::string student : {"s1", "s2"}) {
         expected.insert({student + "/worksheet.md", student + "/answer-key.md"});
         for (const std::string picture : {"exponential", "matrix", "rotate", "rotation"}) {
@@ -62,7 +69,7 @@ TEST(SheetJob, TwoStudentsInMarkdownAndJsonGetTheirFilesAndTheClassKey) {
     ASSERT_EQ(sink.reserved().size(), expected.size());
     EXPECT_EQ(std::set<std::string>(sink.reserved().begin(), sink.reserved().end()), expected);
     EXPECT_EQ(sink.reserved().front(), "s1/worksheet.md");
-    EXPECT_EQ(sink.reserved().back(), "answer-key.json");
+    EXPECT_EQ(sink.reserved().back(), "class-key.md");
 
     // The documents are those of the student's seed, and the key holds both variants.
     const SheetVariant s2 = make_variant(Difficulty::Medium, derive_seed(7, "s2"), 2, two_students[1]);
@@ -79,6 +86,7 @@ TEST(SheetJob, SequentialWritesTheSameBytesAsParallel) {
                                            SheetFormat::Json, SheetFormat::Html, SheetFormat::Moodle},
                                           {"product", "rotate", "matrix"});
     options.compile_pdf = fake_pdf;
+    options.join_pdfs = fake_join;
     MemorySheetSink parallel;
     run_sheet_job(roster, options, parallel);
     options.threads = SheetThreads::sequential;
@@ -90,20 +98,38 @@ TEST(SheetJob, SequentialWritesTheSameBytesAsParallel) {
 
 TEST(SheetJob, PdfIsTheLatexThroughTheCallersCompiler) {
     SheetJobOptions options = options_for({SheetFormat::Latex, SheetFormat::Pdf}, {"norm"});
-    options.compile_pdf = fake_pdf;
+    int compiles = 0;
+    options.compile_pdf = [&](std::string_view latex, std::string_view file) {
+        ++compiles;
+        return fake_pdf(latex, file);
+    };
+    options.join_pdfs = fake_join;
     MemorySheetSink with_roster;
     run_sheet_job(two_students, options, with_roster);
     const auto& files = with_roster.files();
     EXPECT_EQ(files.at("s1/worksheet.pdf"), fake_pdf(files.at("s1/worksheet.tex"), "worksheet.pdf"));
     EXPECT_EQ(files.at("s2/answer-key.pdf"), fake_pdf(files.at("s2/answer-key.tex"), "answer-key.pdf"));
-    ASSERT_TRUE(files.contains("worksheets.pdf")); // the class's worksheets in one document to print
-    EXPECT_NE(files.at("worksheets.pdf").find("%PDF worksheets.pdf"), std::string::npos);
+    // The class's PDFs to print are the students' own PDFs joined in roster order,
+    // not typeset again: one compile per student's document and one for the class key.
+    EXPECT_EQ(files.at("worksheets.pdf"),
+              fake_join({files.at("s1/worksheet.pdf"), files.at("s2/worksheet.pdf")}, "worksheets.pdf"));
+    EXPECT_EQ(files.at("answer-keys.pdf"),
+              fake_join({files.at("s1/answer-key.pdf"), files.at("s2/answer-key.pdf")}, "answer-keys.pdf"));
+    EXPECT_EQ(compiles, 2 * 2 + 1);
+    ASSERT_TRUE(files.contains("class-key.pdf"));
+    EXPECT_TRUE(files.at("class-key.pdf").starts_with("%PDF class-key.pdf\n"));
+    EXPECT_NE(files.at("class-key.pdf").find("\\section*{ s2 Wei }"), std::string::npos);
 
+    // Without a roster the sheet's own PDFs are the ones to print; the class key has the one variant.
+    options.join_pdfs = nullptr;
     MemorySheetSink alone;
     run_sheet_job({}, options, alone);
-    EXPECT_EQ(names_of(alone.files()),
-              (std::set<std::string>{"answer-key.pdf", "answer-key.tex", "worksheet.pdf", "worksheet.tex"}));
+    EXPECT_EQ(names_of(alone.files()), (std::set<std::string>{"answer-key.pdf", "answer-key.tex", "class-key.pdf",
+                                                               "worksheet.pdf", "worksheet.tex"}));
+    EXPECT_NE(alone.files().at("class-key.pdf").find("\\section*{ The sheet }"), std::string::npos);
 
+    MemorySheetSink without_joiner;
+    EXPECT_THROW(run_sheet_job(two_students, options, without_joiner), std::invalid_argument);
     options.compile_pdf = nullptr;
     MemorySheetSink without_compiler;
     EXPECT_THROW(run_sheet_job({}, options, without_compiler), std::invalid_argument);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <algorithm>
@@ -104,17 +105,26 @@ std::optional<fs::path> find_pdflatex() {
     return std::nullopt;
 }
 
-std::string compile_pdf(const fs::path& pdflatex, std::string_view latex, std::string_view file, const PdfLimits& limits) {
+namespace {
+
+void write_bytes(const fs::path& path, std::string_view bytes) {
+    std::ofstream out(path, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!out) throw Error("cannot write the input files for pdflatex");
+}
+
+// compile_pdf, with `inputs` (file names and bytes) beside the document for it to read.
+std::string run_pdflatex(const fs::path& pdflatex, std::string_view latex,
+                         const std::vector<std::pair<std::string, std::string_view>>& inputs, std::string_view file,
+                         const PdfLimits& limits) {
     const TemporaryFolder work;
     const fs::path source = work.path() / "document.tex";
-    {
-        std::ofstream out(source, std::ios::binary);
-        out.write(latex.data(), static_cast<std::streamsize>(latex.size()));
-        if (!out) throw Error("cannot write the LaTeX file for pdflatex");
-    }
+    write_bytes(source, latex);
+    for (const auto& [name, bytes] : inputs) write_bytes(work.path() / name, bytes);
 
     const std::string output_dir = "-output-directory=" + work.path().string();
-    std::vector<std::string> args = {pdflatex.string(), "-interaction=nonstopmode", "-halt-on-error",
+    const fs::path program = fs::absolute(pdflatex); // found from the work folder too
+    std::vector<std::string> args = {program.string(), "-interaction=nonstopmode", "-halt-on-error",
                                      "-no-shell-escape", output_dir, source.string()};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -127,13 +137,15 @@ std::string compile_pdf(const fs::path& pdflatex, std::string_view latex, std::s
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&actions, 1, console.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    // Inputs are found by name from the work folder (TeX reads no absolute path we would have to escape).
+    if (!inputs.empty()) posix_spawn_file_actions_addchdir_np(&actions, work.path().c_str());
     // A process group of its own, so that a timeout stops whatever pdflatex started too.
     posix_spawnattr_t attributes;
     posix_spawnattr_init(&attributes);
     posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
     posix_spawnattr_setpgroup(&attributes, 0);
     pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, pdflatex.c_str(), &actions, &attributes, argv.data(), environ);
+    const int spawned = posix_spawn(&pid, program.c_str(), &actions, &attributes, argv.data(), environ);
     posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
     if (spawned != 0) throw Error(fmt::format("cannot run {}", pdflatex.string()));
@@ -169,6 +181,29 @@ std::string compile_pdf(const fs::path& pdflatex, std::string_view latex, std::s
     std::ostringstream bytes;
     bytes << in.rdbuf();
     return std::move(bytes).str();
+}
+
+} // namespace
+
+std::string compile_pdf(const fs::path& pdflatex, std::string_view latex, std::string_view file, const PdfLimits& limits) {
+    return run_pdflatex(pdflatex, latex, {}, file, limits);
+}
+
+std::string join_pdfs(const fs::path& pdflatex, const std::vector<std::string>& pdfs, std::string_view file,
+                      const PdfLimits& limits) {
+    // \pdfximage counts a part's pages; an odd count gets pdfpages' empty page ({}).
+    // fitpaper keeps each page's own size, the blank one that of the page before it.
+    std::string latex = "\\documentclass{article}\n\\usepackage{pdfpages}\n"
+                        "\\newcommand\\padded[1]{\\pdfximage{#1}\\ifodd\\pdflastximagepages\\relax"
+                        "\\includepdf[pages={-,{}},fitpaper]{#1}\\else\\includepdf[pages=-,fitpaper]{#1}\\fi}\n"
+                        "\\begin{document}\n";
+    std::vector<std::pair<std::string, std::string_view>> inputs;
+    for (std::size_t i = 0; i < pdfs.size(); ++i) {
+        inputs.emplace_back(fmt::format("part-{}.pdf", i + 1), pdfs[i]);
+        latex += fmt::format("\\padded{{{}}}\n", inputs.back().first);
+    }
+    latex += "\\end{document}\n";
+    return run_pdflatex(pdflatex, latex, inputs, file, limits);
 }
 
 } // namespace qtutor::cli

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace qtutor::cli {
 
@@ -25,5 +26,11 @@ struct PdfLimits {
 // kept log, when it fails.
 std::string compile_pdf(const std::filesystem::path& pdflatex, std::string_view latex, std::string_view file,
                         const PdfLimits& limits = {});
+
+// The PDFs in order as one PDF, each padded with a blank page to an even page
+// count (duplex printing), by pdflatex with LaTeX's pdfpages: the pages are
+// copied, not typeset again. Throws like compile_pdf.
+std::string join_pdfs(const std::filesystem::path& pdflatex, const std::vector<std::string>& pdfs, std::string_view file,
+                      const PdfLimits& limits = {});
 
 } // namespace qtutor::cli

@@ -108,6 +108,8 @@ void setup_sheet(CLI::App& app, int* status) {
     sheet->add_flag("--rationalize", options->rationalize, "Write 1/√7 as √7/7 in the answer keys");
     sheet->add_flag("--no-pictures", options->no_pictures,
                     "Leave the pictures of the rotations out of the answer keys");
+    sheet->add_flag("--exam", options->exam,
+                    "An exam: worksheets without the sections' rules and formulas, with a line of instructions");
     sheet->add_flag("-q,--quiet", options->quiet, "No progress line");
     sheet->callback([options, status] { *status = run_sheet(*options); });
 }
@@ -136,12 +138,17 @@ int run_sheet(const SheetOptions& options) {
             const fs::path log = fs::path(options.out) / fs::path(file).replace_extension(".log");
             return compile_pdf(program, latex, file, {std::chrono::seconds(options.pdf_timeout), log});
         };
+        job.join_pdfs = [program = *pdflatex, &options](const std::vector<std::string>& pdfs, std::string_view file) {
+            const fs::path log = fs::path(options.out) / fs::path(file).replace_extension(".log");
+            return join_pdfs(program, pdfs, file, {std::chrono::seconds(options.pdf_timeout), log});
+        };
     }
     const std::vector<Student> roster = options.students.empty() ? std::vector<Student>{} : read_roster(options.students, options.encoding);
     job.roster_name = options.students;
     job.header = SheetHeader{options.title, options.school, options.course, options.date};
     job.points = parse_points(options.points, generator_spec());
     job.header.pictures = !options.no_pictures;
+    job.header.exam = options.exam;
     job.print.rationalize = options.rationalize;
 
     StagedSink sink(options.out, options.force, options.students);

@@ -30,6 +30,7 @@ struct SheetOptions {
     bool force = false;
     bool rationalize = false;
     bool no_pictures = false; // no rotation pictures in the answer keys
+    bool exam = false;        // worksheets without the rules, with the exam's instructions
     bool quiet = false;
 };
 

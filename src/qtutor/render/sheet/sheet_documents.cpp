@@ -1,6 +1,7 @@
 #include "qtutor/render/sheet/sheet_documents.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/render/print/answer_display.hpp"
 #include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/catalog/phrase_catalog.hpp"
 #include "qtutor/render/solution/html_renderer.hpp"
 #include "qtutor/render/text/html_text.hpp"
 #include "qtutor/render/sheet/katex_assets.hpp"
@@ -174,7 +176,9 @@ json item_data(const SolvedExercise& item, int number, Document document, Docume
 }
 
 // Consecutive items of one section form a group; numbers run across the sheet.
-json sections_data(const SheetVariant& variant, Document document, DocumentFormat format, const PrintOptions& options) {
+// With `rules` false (an exam's worksheet) no section prints its rule.
+json sections_data(const SheetVariant& variant, Document document, DocumentFormat format, bool rules,
+                   const PrintOptions& options) {
     json sections = json::array();
     std::string current;
     int number = 0;
@@ -185,7 +189,7 @@ json sections_data(const SheetVariant& variant, Document document, DocumentForma
             sections.push_back({{"number", spec.chapter},
                                 {"slug", spec.slug},
                                 {"title", spec.title},
-                                {"rule", rule_text(spec, format)},
+                                {"rule", rules ? json(rule_text(spec, format)) : json(nullptr)},
                                 {"items", json::array()}});
             current = slug;
         }
@@ -226,7 +230,9 @@ json variant_data(const SheetHeader& header, const SheetVariant& variant, Docume
     out["total_points"] = total;
     out["total_points_word"] = points_word(total);
     out["answer_key"] = document == Document::AnswerKey;
-    out["sections"] = sections_data(variant, document, format, options);
+    const bool exam_worksheet = header.exam && document == Document::Worksheet;
+    out["exam_instructions"] = exam_worksheet ? json(std::string(phrase("sheet.exam_instructions"))) : json(nullptr);
+    out["sections"] = sections_data(variant, document, format, !exam_worksheet, options);
     out["has_pictures"] = false;
     if (document == Document::AnswerKey && header.pictures) add_item_pictures(out, variant, format);
     if (format == DocumentFormat::Html) {
@@ -255,16 +261,45 @@ std::string render_answer_key(const SheetHeader& header, const SheetVariant& var
                             variant_data(header, variant, Document::AnswerKey, format, options), escape_for(format));
 }
 
-std::string render_combined_worksheets(const SheetHeader& header, const std::vector<SheetVariant>& variants,
-                                       const TemplateSet& templates, const PrintOptions& options) {
+std::string render_class_key(const SheetHeader& header, const std::vector<SheetVariant>& variants,
+                             DocumentFormat format, const TemplateSet& templates, const PrintOptions& options) {
+    if (format == DocumentFormat::Html) throw std::invalid_argument("render_class_key: no HTML class key");
     json data = header_data(header);
     data["variant_count"] = variants.size();
     json list = json::array();
-    for (const auto& variant : variants) {
-        list.push_back(variant_data(header, variant, Document::Worksheet, DocumentFormat::Latex, options));
+    for (const SheetVariant& variant : variants) {
+        json entry;
+        entry["has_student"] = variant.student.has_value();
+        if (variant.student) {
+            entry["student_id"] = text_or_null(variant.student->id);
+            entry["student_name"] = text_or_null(variant.student->name);
+        }
+        entry["seed"] = std::to_string(variant.seed);
+        int total = 0;
+        json items = json::array();
+        for (const SolvedExercise& item : variant.items) {
+            total += item.points;
+            const Expr answer = answer_expression(item.solution.answer, options);
+            std::string text = print(answer, Syntax::Unicode, options);
+            // In a Markdown table a | ends the cell, even in a code span.
+            for (std::size_t bar = text.find('|'); bar != std::string::npos; bar = text.find('|', bar + 2)) {
+                text.insert(bar, "\\");
+            }
+            items.push_back({{"number", static_cast<int>(items.size()) + 1},
+                             {"id", item.exercise.id},
+                             {"kind", std::string(kind_info(item.exercise.problem.kind).name)},
+                             {"points", item.points},
+                             {"points_word", points_word(item.points)},
+                             {"answer_text", text},
+                             {"answer", math(answer, format, options)}});
+        }
+        entry["total_points"] = total;
+        entry["total_points_word"] = points_word(total);
+        entry["items"] = std::move(items);
+        list.push_back(std::move(entry));
     }
     data["variants"] = std::move(list);
-    return templates.render("tex/worksheets.mustache", data, escape_for(DocumentFormat::Latex));
+    return templates.render(template_name(format, "class-key"), data, escape_for(format));
 }
 
 } // namespace qtutor

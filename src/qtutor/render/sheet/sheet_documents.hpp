@@ -20,6 +20,9 @@ struct SheetHeader {
     std::string course;
     std::string date;
     bool pictures = true; // answer keys draw the rotation exercises (sheet_pictures.hpp)
+    // An exam: worksheets print no section rules (the formulas) but the exam's
+    // instructions, the phrase sheet.exam_instructions of content/phrases.json.
+    bool exam = false;
 };
 
 // One student's version of the sheet (or the only one, without a roster).
@@ -47,11 +50,12 @@ std::string render_worksheet(const SheetHeader& header, const SheetVariant& vari
 std::string render_answer_key(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
                               const TemplateSet& templates, const PrintOptions& options = {});
 
-// One LaTeX document with the worksheets of all variants, each starting on a
-// new page with its page numbers from 1 (tex/worksheets.mustache), ready to
-// print. Throws like render_worksheet.
-std::string render_combined_worksheets(const SheetHeader& header, const std::vector<SheetVariant>& variants,
-                                       const TemplateSet& templates, const PrintOptions& options = {});
+// The class key (md/ or tex/class-key.mustache): answers only, for marking
+// paper sheets; a section per variant, one line per exercise with its number,
+// id, points and final answer (Markdown: the Unicode text of answer-key.json's
+// answer.text). Throws like render_worksheet; std::invalid_argument for Html.
+std::string render_class_key(const SheetHeader& header, const std::vector<SheetVariant>& variants,
+                             DocumentFormat format, const TemplateSet& templates, const PrintOptions& options = {});
 
 // The name of the section group an item belongs to: the exercise's section
 // slug, or the section of its kind when the exercise names none.

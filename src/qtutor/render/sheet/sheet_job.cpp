@@ -48,10 +48,17 @@ struct Documents {
     std::string answer_key;
 };
 
+// Each variant's compiled worksheets and answer keys, in roster order, kept for
+// the class's PDFs to print, which are joined from them rather than typeset again.
+struct CompiledPdfs {
+    std::array<std::vector<std::string>, 2> documents; // by the row's files: worksheets, answer keys
+};
+
 // What every row's functions read.
 struct Job {
     const SheetJobOptions& options;
     std::vector<std::string> pictures; // the SVG files each Markdown answer key links to
+    CompiledPdfs* compiled;            // null when no class PDF is joined; written on the calling thread only
 };
 
 // A file of the class in the making: it gets the variants one by one, then is finished.
@@ -103,8 +110,12 @@ void write_text(const Job& job, const FormatRow& row, const SheetVariant& varian
 
 void write_compiled(const Job& job, const FormatRow& row, const SheetVariant&, const Documents& documents,
                     const fs::path& folder, SheetSink& sink) {
-    sink.write(folder / row.files[0], job.options.compile_pdf(documents.worksheet, row.files[0]));
-    sink.write(folder / row.files[1], job.options.compile_pdf(documents.answer_key, row.files[1]));
+    const std::array<const std::string*, 2> latex{&documents.worksheet, &documents.answer_key};
+    for (std::size_t i = 0; i < latex.size(); ++i) {
+        std::string pdf = job.options.compile_pdf(*latex[i], row.files[i]);
+        sink.write(folder / row.files[i], pdf);
+        if (job.compiled) job.compiled->documents[i].push_back(std::move(pdf));
+    }
 }
 
 // A class file that a writer streams a variant at a time: the JSON key, the Moodle bank.
@@ -137,15 +148,45 @@ std::unique_ptr<ClassFile> start_moodle_bank(const Job& job, const FormatRow& ro
                                                                 job.options.print);
 }
 
-// Every variant's worksheet in one PDF to print; keeps the variants until the end.
-class CombinedWorksheets final : public ClassFile {
+// The class's worksheets or answer keys in one PDF to print, joined from the
+// variants' own PDFs (each padded to an even page count), so no page is typeset twice.
+template <std::size_t document>
+class JoinedPdfs final : public ClassFile {
 public:
-    CombinedWorksheets(const SheetJobOptions& options, std::string_view file) : m_options(options), m_file(file) {}
-    void add(const SheetVariant& variant) override { m_variants.push_back(variant); }
+    JoinedPdfs(const Job& job, std::string_view file) : m_job(job), m_file(file) {}
+    void add(const SheetVariant&) override {}
+    void finish(SheetSink& sink) override {
+        sink.write(m_file, m_job.options.join_pdfs(m_job.compiled->documents[document], m_file));
+    }
+
+private:
+    const Job& m_job;
+    std::string_view m_file;
+};
+
+template <std::size_t document>
+std::unique_ptr<ClassFile> start_joined_pdfs(const Job& job, const FormatRow& row, SheetSink&) {
+    return std::make_unique<JoinedPdfs<document>>(job, row.files[0]);
+}
+
+// The class key: every variant's final answers, for marking; keeps the variants
+// (without their steps) until the end. Pdf compiles its LaTeX, once.
+template <DocumentFormat format>
+class ClassKey final : public ClassFile {
+public:
+    ClassKey(const SheetJobOptions& options, std::string_view file) : m_options(options), m_file(file) {}
+    void add(const SheetVariant& variant) override {
+        SheetVariant answers = variant;
+        for (SolvedExercise& item : answers.items) {
+            item.solution.steps.clear();
+            item.solution.notes.clear();
+        }
+        m_variants.push_back(std::move(answers));
+    }
     void finish(SheetSink& sink) override {
         const SheetJobOptions& o = m_options;
-        const std::string latex = render_combined_worksheets(o.header, m_variants, o.templates, o.print);
-        sink.write(m_file, o.compile_pdf(latex, m_file));
+        const std::string text = render_class_key(o.header, m_variants, format, o.templates, o.print);
+        sink.write(m_file, format == DocumentFormat::Latex ? o.compile_pdf(text, m_file) : text);
     }
 
 private:
@@ -154,12 +195,13 @@ private:
     std::vector<SheetVariant> m_variants;
 };
 
-std::unique_ptr<ClassFile> start_combined_worksheets(const Job& job, const FormatRow& row, SheetSink&) {
-    return std::make_unique<CombinedWorksheets>(job.options, row.files[0]);
+template <DocumentFormat format>
+std::unique_ptr<ClassFile> start_class_key(const Job& job, const FormatRow& row, SheetSink&) {
+    return std::make_unique<ClassKey<format>>(job.options, row.files[0]);
 }
 
 // One row per format and scope, in the order the files are listed, written and finished.
-constexpr std::array<FormatRow, 7> format_rows{{
+constexpr std::array<FormatRow, 10> format_rows{{
     // format, name, scope, files, lane, document, linked pictures, write (per variant), start (per class)
     {SheetFormat::Markdown, "md", Scope::PerVariant, {"worksheet.md", "answer-key.md"}, Lane::caller,
      DocumentFormat::Markdown, true, write_text, nullptr},
@@ -174,7 +216,13 @@ constexpr std::array<FormatRow, 7> format_rows{{
     {SheetFormat::Moodle, "moodle", Scope::PerClass, {"moodle.xml", ""}, Lane::streams, std::nullopt, false,
      nullptr, start_moodle_bank},
     {SheetFormat::Pdf, "pdf", Scope::PerRoster, {"worksheets.pdf", ""}, Lane::caller, std::nullopt, false,
-     nullptr, start_combined_worksheets},
+     nullptr, start_joined_pdfs<0>},
+    {SheetFormat::Pdf, "pdf", Scope::PerRoster, {"answer-keys.pdf", ""}, Lane::caller, std::nullopt, false,
+     nullptr, start_joined_pdfs<1>},
+    {SheetFormat::Markdown, "md", Scope::PerClass, {"class-key.md", ""}, Lane::caller, std::nullopt, false,
+     nullptr, start_class_key<DocumentFormat::Markdown>},
+    {SheetFormat::Pdf, "pdf", Scope::PerClass, {"class-key.pdf", ""}, Lane::caller, std::nullopt, false,
+     nullptr, start_class_key<DocumentFormat::Latex>},
 }};
 
 constexpr bool every_format_has_a_row() {
@@ -317,8 +365,8 @@ std::set<SheetFormat> parse_sheet_formats(const std::vector<std::string>& names)
 
 std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOptions& options, SheetSink& sink,
                           const SheetProgress& progress) {
-    if (options.formats.contains(SheetFormat::Pdf) && !options.compile_pdf) {
-        throw std::invalid_argument("run_sheet_job: pdf needs compile_pdf");
+    if (options.formats.contains(SheetFormat::Pdf) && (!options.compile_pdf || (!roster.empty() && !options.join_pdfs))) {
+        throw std::invalid_argument("run_sheet_job: pdf needs compile_pdf, and with a roster join_pdfs");
     }
     const GeneratorSpec& spec = generator_spec();
     if (options.formats.contains(SheetFormat::Moodle)) {
@@ -340,9 +388,12 @@ std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOpti
     const bool linked_pictures = options.header.pictures && std::any_of(runs.begin(), runs.end(), [](const RowRun& r) {
                                      return r.row->linked_pictures;
                                  });
-    const Job job{options, linked_pictures
-                               ? planned_picture_files(options.sections, options.count_per_section, spec)
-                               : std::vector<std::string>{}};
+    CompiledPdfs compiled;
+    const bool joins_pdfs = options.formats.contains(SheetFormat::Pdf) && !roster.empty(); // the PerRoster pdf rows
+    const Job job{options,
+                  linked_pictures ? planned_picture_files(options.sections, options.count_per_section, spec)
+                                  : std::vector<std::string>{},
+                  joins_pdfs ? &compiled : nullptr};
 
     // Before any work, so that nothing is lost; a variant at a time (a roster's
     // list of files is not kept). The pictures have the same names in every variant.

@@ -37,6 +37,11 @@ enum class SheetThreads { parallel, sequential };
 // Throws qtutor::Error when compiling fails.
 using PdfCompiler = std::function<std::string(std::string_view latex, std::string_view file)>;
 
+// One PDF of the given PDFs in order, each padded with a blank page to an even
+// page count, so that a duplex printer starts each on a sheet of its own; `file`
+// names it in messages. Throws qtutor::Error when joining fails.
+using PdfJoiner = std::function<std::string(const std::vector<std::string>& pdfs, std::string_view file)>;
+
 // Called on the calling thread with done = 0 before the first variant, then
 // after each with the variant's label: its student id, or "sheet".
 using SheetProgress = std::function<void(std::size_t done, std::size_t total, std::string_view label)>;
@@ -54,6 +59,7 @@ struct SheetJobOptions {
     TemplateSet templates = TemplateSet::built_in();
     std::string roster_name; // names the roster in messages (its file)
     PdfCompiler compile_pdf; // required for SheetFormat::Pdf
+    PdfJoiner join_pdfs;     // required for SheetFormat::Pdf with a roster: the class's PDFs to print
     SheetThreads threads = SheetThreads::parallel;
 };
 
@@ -65,7 +71,7 @@ struct SheetJobOptions {
 // (SheetSink::reserve). Same inputs give the same bytes. Throws qtutor::Error
 // when two ids would share a folder, and what generating, solving, rendering,
 // compiling and the sink throw, leaving the sink with part of the files;
-// std::invalid_argument for pdf without compile_pdf.
+// std::invalid_argument for pdf without compile_pdf (or, with a roster, join_pdfs).
 std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOptions& options, SheetSink& sink,
                           const SheetProgress& progress = {});
 
