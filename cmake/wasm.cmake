@@ -37,33 +37,8 @@ add_subdirectory(content)
 add_subdirectory(src/qtutor/core)
 add_subdirectory(src/qtutor/catalog)
 
-# What the API (src/qtutor/wasm/web_api.cpp) reaches of render: printers, the
-# solution renderers, the key's item reader and writer, the check report. Not the
-# sheets, pictures, templates or KaTeX (files, threads, megabytes of assets).
-set(QTUTOR_RENDER_WEB_SOURCES
-  text/html_text.cpp
-  text/latex_text.cpp
-  text/text_width.cpp
-  print/answer_display.cpp
-  print/expr_printer.cpp
-  print/latex_printer.cpp
-  print/linear_printer.cpp
-  print/number_layout.cpp
-  print/print_support.cpp
-  solution/html_renderer.cpp
-  solution/json_renderer.cpp
-  solution/latex_renderer.cpp
-  solution/markdown_renderer.cpp
-  solution/prompt_renderer.cpp
-  solution/text_renderer.cpp
-  key/answer_key.cpp
-  key/answer_key_json.cpp
-  key/answer_key_reader.cpp
-  key/key_fields.cpp
-  key/key_verification.cpp
-  report/check_report.cpp
-  sheet/item_section.cpp
-)
+# Of render, only what the API (src/qtutor/wasm/web_api.cpp) reaches; the list is render's own.
+include("${PROJECT_SOURCE_DIR}/src/qtutor/render/sources.cmake")
 list(TRANSFORM QTUTOR_RENDER_WEB_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/src/qtutor/render/")
 add_library(qtutor_render STATIC ${QTUTOR_RENDER_WEB_SOURCES})
 target_link_libraries(qtutor_render PUBLIC qtutor_catalog qtutor_core nlohmann_json::nlohmann_json fmt::fmt
