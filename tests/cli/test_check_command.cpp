@@ -117,9 +117,11 @@ TEST(CheckCommand, TheProductInTheWrongOrderIsNamed) {
     const std::string text = quaternion_text(reversed);
     const auto r = check({"--key", k.key.string(), "--item", "product-1", "--answer", text});
     EXPECT_EQ(r.status, 1) << r.err;
-    // q₂q₁ has q₁q₂'s real part: w is right, the vector part (cross product reversed) is not.
+    // q₂q₁ has q₁q₂'s real part: w is right, the vector part (cross product reversed) is
+    // not; w is right by the mistake's own rule, so it earns nothing.
     EXPECT_CONTAINS(r.out, "Read as: q\u2081q\u2082 = " + unicode_minus(text));
-    EXPECT_CONTAINS(r.out, "Components: w \u2713");
+    EXPECT_CONTAINS(r.out, "Verdict: incorrect\nScore: 0/4 (0)\nComponents: w \u2713 (no credit), x \u2717");
+    EXPECT_CONTAINS(r.out, "Note: No credit for what the mistake gets right\n");
     EXPECT_CONTAINS(r.out, "Mistake: Product in the wrong order\n");
     EXPECT_CONTAINS(r.out, "  This is q\u2082q\u2081, not q\u2081q\u2082.");
 }
@@ -157,14 +159,18 @@ TEST(CheckCommand, JsonHasTheVerdictTheReadingAndTheMistake) {
     const auto r = check({"--key", key.string(), "--item", "product-1", "--answer", "4 + 7i + 4j + 3k", "--format", "json"});
     EXPECT_EQ(r.status, 1) << r.err;
     const json j = json::parse(r.out);
-    EXPECT_EQ(j["verdict"], "partially_correct");
-    EXPECT_DOUBLE_EQ(j["score"].get<double>(), 0.5); // w and y of [4, 3, 4, 7]
-    EXPECT_EQ(j["components"], json::parse(R"([{"name": "w", "correct": true}, {"name": "x", "correct": false},
-                                                {"name": "y", "correct": true}, {"name": "z", "correct": false}])"));
+    // w and y of [4, 3, 4, 7] are right, but by the wrong order's rule: no credit.
+    EXPECT_EQ(j["verdict"], "incorrect");
+    EXPECT_DOUBLE_EQ(j["score"].get<double>(), 0);
+    EXPECT_EQ(j["components"], json::parse(R"([{"name": "w", "correct": true, "credited": false},
+                                                {"name": "x", "correct": false, "credited": false},
+                                                {"name": "y", "correct": true, "credited": false},
+                                                {"name": "z", "correct": false, "credited": false}])"));
     EXPECT_EQ(j["mistake"]["key"], "product.order");
     EXPECT_EQ(j["mistake"]["name"], "Product in the wrong order");
     EXPECT_EQ(j["mistake"]["feedback"], std::string(mistake_text("product.order").feedback));
-    EXPECT_EQ(j["notes"], json::array());
+    EXPECT_EQ(j["notes"].size(), 1u);
+    EXPECT_EQ(j["notes"][0]["key"], "mistake_no_credit");
     EXPECT_EQ(j["read"]["text"], "q\u2081q\u2082 = [4, 7, 4, 3]");
     EXPECT_EQ(j["read"]["value"], json::parse("[4.0, 7.0, 4.0, 3.0]"));
     EXPECT_EQ(j["item"], "product-1");

@@ -171,21 +171,18 @@ TEST(GradeCommand, GradesAClassAndReportsBadRowsWithTheirLines) {
     EXPECT_EQ(row_of(table, "s1", "TOTAL"),
               (std::vector<std::string>{"s1", "Ana", "TOTAL", "", "", "1", "4", "", "4 of 4 points"}));
 
-    // q₂q₁ keeps the real part of q₁q₂ and gets the components the cross product flips wrong.
-    int same = 0;
-    for (const auto& [a, b] : {std::pair{reversed.w, right.w}, {reversed.x, right.x}, {reversed.y, right.y}, {reversed.z, right.z}}) {
-        same += a == b ? 1 : 0;
-    }
-    ASSERT_LT(same, 4);
-    const std::string score = same == 0 ? "0" : same == 1 ? "0.25" : same == 2 ? "0.5" : "0.75";
-    const std::string points = same == 0 ? "0" : same == 1 ? "0.5" : same == 2 ? "1" : "1.5";
+    // q₂q₁ keeps the real part of q₁q₂, but that component is right by the mistake's own
+    // rule: the answer earns nothing, and the feedback says why.
+    ASSERT_NE(reversed, right);
+    const std::string points = "0";
     const auto order = row_of(table, "s2", "product-1");
     EXPECT_EQ(order[1], tricky_name); // commas and quotes come back as written
-    EXPECT_EQ(order[4], same == 0 ? "incorrect" : "partially correct");
-    EXPECT_EQ(order[5], score);
+    EXPECT_EQ(order[4], "incorrect");
+    EXPECT_EQ(order[5], "0");
     EXPECT_EQ(order[6], points);
     EXPECT_EQ(order[7], "product.order");
-    EXPECT_EQ(order[8], "Product in the wrong order: " + std::string(mistake_text("product.order").feedback));
+    EXPECT_EQ(order[8], "Product in the wrong order: " + std::string(mistake_text("product.order").feedback) + " " +
+                            std::string(mistake_text("mistake_no_credit").feedback));
     const auto invalid = row_of(table, "s2", "norm-1");
     EXPECT_EQ(invalid[4], "invalid");
     EXPECT_EQ(invalid[6], "0");
@@ -222,11 +219,12 @@ TEST(GradeCommand, AKeyWithoutARosterTakesItsStudentsFromTheAnswers) {
     EXPECT_EQ(table[1], (std::vector<std::string>{"a1", "", "product-1", "product", "correct", "1", "2", "", ""}));
     EXPECT_EQ(table[2], (std::vector<std::string>{"a1", "", "TOTAL", "", "", "1", "2", "", "2 of 2 points"}));
     EXPECT_EQ(table[3][0], "a2");
-    EXPECT_EQ(table[3][4], "partially correct");
-    EXPECT_EQ(table[3][5], "0.5");
-    EXPECT_EQ(table[3][6], "1");
+    // w and y are right only by the wrong order's rule: no credit.
+    EXPECT_EQ(table[3][4], "incorrect");
+    EXPECT_EQ(table[3][5], "0");
+    EXPECT_EQ(table[3][6], "0");
     EXPECT_EQ(table[3][7], "product.order");
-    EXPECT_EQ(table[4], (std::vector<std::string>{"a2", "", "TOTAL", "", "", "0.5", "1", "", "1 of 2 points"}));
+    EXPECT_EQ(table[4], (std::vector<std::string>{"a2", "", "TOTAL", "", "", "0", "0", "", "0 of 2 points"}));
 }
 
 TEST(GradeCommand, BadKeysAndAnswersFilesStopWithExitStatus2) {
@@ -290,8 +288,8 @@ TEST(GradeCommand, TheReadmeExampleGivesWhatTheReadmeShows) {
     const Table table = parse_csv(read_text(folder / "grades.csv"));
     EXPECT_EQ(row_of(table, "s01", "product-1")[7], "product.order");
     // Each kind's own points: a product 8, a norm 2, a rotation quaternion 8.
-    EXPECT_EQ(row_of(table, "s01", "product-1")[6], "2");
-    EXPECT_EQ(row_of(table, "s01", "TOTAL")[8], "12 of 18 points");
+    EXPECT_EQ(row_of(table, "s01", "product-1")[6], "0"); // right only by the mistake's rule
+    EXPECT_EQ(row_of(table, "s01", "TOTAL")[8], "10 of 18 points");
     EXPECT_EQ(row_of(table, "s02", "norm-1")[7], "norm.is_length");
     EXPECT_EQ(row_of(table, "s03", "product-1")[4], "invalid");
     EXPECT_EQ(row_of(table, "s03", "rotation-1")[4], "unanswered");
@@ -305,10 +303,12 @@ TEST(GradeCommand, TheReadmeExampleGivesWhatTheReadmeShows) {
                                                    "--answer", "[-38, 58, -113, -69]"});
     EXPECT_EQ(check.status, 1);
     EXPECT_EQ(check.out, "Read as: q\u2081q\u2082 = [\u221238, 58, \u2212113, \u221269]\n"
-                         "Verdict: partially correct\n"
-                         "Score: 1/4 (0.25)\n"
-                         "Components: w \u2713, x \u2717, y \u2717, z \u2717\n"
+                         "Verdict: incorrect\n"
+                         "Score: 0/4 (0)\n"
+                         "Components: w \u2713 (no credit), x \u2717, y \u2717, z \u2717\n"
                          "Mistake: Product in the wrong order\n"
                          "  This is q\u2082q\u2081, not q\u2081q\u2082. The quaternion product is not commutative: in [a\u2081a\u2082 \u2212\n"
-                         "  v\u20D7\u2081 \u2022 v\u20D7\u2082, a\u2081v\u20D7\u2082 + a\u2082v\u20D7\u2081 + v\u20D7\u2081 \u00D7 v\u20D7\u2082] the cross product is v\u20D7\u2081 \u00D7 v\u20D7\u2082, in that order.\n");
+                         "  v\u20D7\u2081 \u2022 v\u20D7\u2082, a\u2081v\u20D7\u2082 + a\u2082v\u20D7\u2081 + v\u20D7\u2081 \u00D7 v\u20D7\u2082] the cross product is v\u20D7\u2081 \u00D7 v\u20D7\u2082, in that order.\n"
+                         "Note: No credit for what the mistake gets right\n"
+                         "  The components this mistake also gets right earn no credit.\n");
 }

@@ -193,6 +193,8 @@ TEST(HostileKeys, AbsurdNumbersAndSizesAreRefused) {
         {with("\"significant_figures\": 3", "\"significant_figures\": -0"), item + "check.tolerance.significant_figures: 0 is out of range (1 to 17)"},
         {with("\"significant_figures\": 3", "\"significant_figures\": 3, \"absolute\": 1e300"), item + "check.tolerance.absolute: 1e+300 is out of range"},
         {with("\"significant_figures\": 3", "\"significant_figures\": 3, \"absolute\": -0.0"), item + "check.tolerance.absolute: -0.0 is out of range"},
+        {with("\"significant_figures\": 3", "\"significant_figures\": 3, \"degrees\": 90"), item + "check.tolerance.degrees: 90 is out of range (above 0, at most 5)"},
+        {with("\"significant_figures\": 3", "\"significant_figures\": 3, \"degrees\": \"0.1\""), item + "check.tolerance.degrees: expected a number, found a string"},
         {with("\"version\": 1", "\"version\": 1.0000000000000002"), "key.json: version: 1.0000000000000002 is not supported"},
         {with("\"value\": [4, 3, 4, 7]", "\"value\": [4, 3, 4, 1e308]"), item + "answer.value[3]: the stored answer 1e+308 differs"},
         {with("\"value\": [4, 3, 4, 7]", "\"value\": [4, 3, 4, 7.000001]"), item + "answer.value[3]: the stored answer 7.000001 differs"},

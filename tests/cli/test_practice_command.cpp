@@ -2,6 +2,7 @@
 // standard input. The exercises and their answers are not written into the test:
 // they are derived from the same seed with the core API (a PracticeSession fed
 // the same actions) and from `qtutor solve` on the same operands.
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -14,6 +15,7 @@
 #include "qtutor/core/check/mistakes.hpp"
 #include "qtutor/core/practice/practice_session.hpp"
 #include "qtutor/render/key/answer_key_json.hpp"
+#include "qtutor/render/key/policy_text.hpp"
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/catalog/mistake_catalog.hpp"
 #include "support/answer_key_fixture.hpp"
@@ -83,11 +85,12 @@ std::string first_step(const std::string& solve_out) {
     return solve_out.substr(at, end + 1 - at);
 }
 
-std::string components_line(const std::vector<Number>& got, const std::vector<Number>& right) {
+std::string mistake_components_line(const std::vector<Number>& got, const std::vector<Number>& right) {
     const char* names[] = {"w", "x", "y", "z"};
     std::string line = "Components: ";
     for (std::size_t i = 0; i < 4; ++i) {
-        line += std::string(i ? ", " : "") + names[i] + (got[i] == right[i] ? " \u2713" : " \u2717");
+        // An answer that is a named mistake earns nothing for what it gets right.
+        line += std::string(i ? ", " : "") + names[i] + (got[i] == right[i] ? " \u2713 (no credit)" : " \u2717");
     }
     return line + "\n";
 }
@@ -140,6 +143,10 @@ TEST(PracticeCommand, AWholeSessionThroughStdin) {
     EXPECT_EQ(r.err, "qtutor: wrote " + s.log.string() + "\n");
 
     EXPECT_TRUE(r.out.starts_with("qtutor practice: 2 exercises from sections 5.c, 5.a, medium, seed 5.\n")) << r.out;
+    // How answers are judged, in the checker's numbers, before the first exercise (wrapped to the terminal).
+    std::string welcome = r.out.substr(0, r.out.find("\nExercise 1 of 2"));
+    std::replace(welcome.begin(), welcome.end(), '\n', ' ');
+    EXPECT_CONTAINS(welcome, answering_policy(CheckPolicy{}));
     EXPECT_CONTAINS(r.out, "\nExercise 1 of 2 \u00B7 Product of two quaternions (5.c)\n");
 
     const std::vector<std::string> parts = replies(r.out);
@@ -155,8 +162,8 @@ TEST(PracticeCommand, AWholeSessionThroughStdin) {
     for (const Mistake& m : common_mistakes(s.product.exercise.problem)) {
         if (m.key == "product.order") swapped_values = m.values;
     }
-    EXPECT_CONTAINS(parts[2], "Verdict: partially correct\n");
-    EXPECT_CONTAINS(parts[2], components_line(swapped_values, s.product.solution.answer.values));
+    EXPECT_CONTAINS(parts[2], "Verdict: incorrect\nScore: 0/4 (0)\n");
+    EXPECT_CONTAINS(parts[2], mistake_components_line(swapped_values, s.product.solution.answer.values));
     EXPECT_CONTAINS(parts[2], "Mistake: Product in the wrong order\n  This is q\u2082q\u2081, not q\u2081q\u2082.");
     EXPECT_CONTAINS(parts[2], "Not yet. Try again, or type hint (step 1 of 7), steps or skip.\n");
     // hint: exactly step 1 of what `qtutor solve` prints
@@ -209,7 +216,7 @@ TEST(PracticeCommand, TheLogHoldsTheWholeSession) {
     EXPECT_EQ(events[0].at("text"), "[1, 2");
     EXPECT_EQ(events[0].at("check").at("verdict"), "invalid");
     EXPECT_EQ(events[1].at("text"), s.swapped);
-    EXPECT_EQ(events[1].at("check").at("verdict"), "partially_correct");
+    EXPECT_EQ(events[1].at("check").at("verdict"), "incorrect");
     EXPECT_EQ(events[1].at("check").at("mistake").at("key"), "product.order");
     EXPECT_EQ(events[2], (json{{"type", "hint"}, {"step", 1}}));
     EXPECT_EQ(events[3], (json{{"type", "steps"}}));

@@ -20,6 +20,7 @@
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/model/kind.hpp"
+#include "qtutor/render/key/policy_text.hpp"
 #include "qtutor/render/sheet/sheet_job.hpp"
 #include "support/required_tool.hpp"
 #include "support/run_process.hpp"
@@ -436,4 +437,51 @@ TEST(SheetCommand, PointsTheMoodleBankCannotSplitAreOneLineAndNothingIsWritten) 
     }
     // Without the Moodle bank, any whole number will do.
     EXPECT_EQ(sheet({"--out", out.string(), "--formats", "md", "--sections", "norm,product", "--points", "product=6"}).status, 0);
+}
+
+namespace {
+
+// Runs of white space as one space: the text as a reader sees it, wherever a renderer breaks lines.
+std::string collapse_space(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        const bool space = std::isspace(static_cast<unsigned char>(c)) != 0;
+        if (space && (out.empty() || out.back() == ' ')) continue;
+        out += space ? ' ' : c;
+    }
+    return out;
+}
+
+} // namespace
+
+// Issue 15: every worksheet states how answers are judged, in the checker's own numbers,
+// exams too; the keys (which state the rule per item in JSON) do not repeat it.
+TEST(SheetCommand, EveryWorksheetSaysHowToAnswer) {
+    const std::string policy = qtutor::answering_policy(qtutor::CheckPolicy{});
+    for (const qtutor::KindInfo& info : qtutor::all_kinds()) {
+        // One line serves every exercise: each kind's default has the same numbers.
+        EXPECT_EQ(qtutor::answering_policy(qtutor::default_check_policy(info.kind)), policy) << info.name;
+    }
+    EXPECT_NE(policy.find("3 significant figures"), std::string::npos) << policy;
+    EXPECT_NE(policy.find("within 0.1 of a degree"), std::string::npos) << policy;
+    const bool pdf = have_program("pdflatex") && have_program("pdftotext");
+    for (const bool exam : {false, true}) {
+        const fs::path out = fresh_folder(exam ? "policy-exam" : "policy");
+        std::vector<std::string> args{"--sections", "product,angle,rotate", "--count", "1", "--seed", "4", "--out",
+                                      out.string(), "--formats", pdf ? "md,tex,html,pdf" : "md,tex,html"};
+        if (exam) args.push_back("--exam");
+        const auto r = sheet(args);
+        ASSERT_EQ(r.status, 0) << r.err;
+        // The LaTeX source escapes the text (",{}"): its PDF is read back below.
+        for (const char* file : {"worksheet.md", "worksheet.html"}) {
+            EXPECT_NE(collapse_space(read_file(out / file)).find(policy), std::string::npos) << file;
+        }
+        for (const char* file : {"answer-key.md", "answer-key.tex", "answer-key.html"}) {
+            EXPECT_EQ(collapse_space(read_file(out / file)).find(policy), std::string::npos) << file;
+        }
+        if (pdf) {
+            const auto text = run_process("/usr/bin/pdftotext", {(out / "worksheet.pdf").string(), "-"});
+            EXPECT_NE(collapse_space(text.out).find(policy), std::string::npos) << text.out.substr(0, 600);
+        }
+    }
 }

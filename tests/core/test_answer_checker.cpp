@@ -54,6 +54,16 @@ std::vector<bool> correctness(const CheckResult& r) {
     return c;
 }
 
+// Which components earn their share; a credited component is always a right one.
+std::vector<bool> credit(const CheckResult& r) {
+    std::vector<bool> c;
+    for (const auto& comp : r.components) {
+        EXPECT_TRUE(comp.correct || !comp.credited) << comp.name;
+        c.push_back(comp.credited);
+    }
+    return c;
+}
+
 std::vector<std::string> names(const CheckResult& r) {
     std::vector<std::string> n;
     for (const auto& comp : r.components) n.push_back(comp.name);
@@ -153,54 +163,89 @@ TEST(AnswerCheckerTolerance, AbsoluteToleranceFromTheKey) {
     EXPECT_TRUE(correct(d, "1/sqrt(2) + 1/200", p)); // an exact value within the tolerance
 }
 
-TEST(AnswerCheckerTolerance, AnglesInDegreesAtTheEdge) {
+TEST(AnswerCheckerTolerance, AnglesWithinATenthOfADegreeAtAnySize) {
     const Item a = angle_7_1(); // 65.905157…°
     EXPECT_TRUE(correct(a, "65.9"));
     EXPECT_TRUE(correct(a, "65.9\u00B0"));
     EXPECT_TRUE(correct(a, "\u03B8 \u2248 65.9 deg"));
     EXPECT_TRUE(correct(a, "65.91"));
     EXPECT_TRUE(correct(a, "65.905"));
-    EXPECT_TRUE(correct(a, "65.90\u00B0")); // the chapter's own value: within 0.05 of 65.905…
-    // The half unit of the third figure is 0.05: [65.855…, 65.955…].
-    EXPECT_TRUE(correct(a, "65.95"));
-    EXPECT_FALSE(correct(a, "65.96"));
-    EXPECT_TRUE(correct(a, "65.86"));
-    EXPECT_FALSE(correct(a, "65.85"));
-    EXPECT_FALSE(correct(a, "65.8"));
-    EXPECT_FALSE(correct(a, "66.0"));
-    const CheckResult whole = check(a, "66");
+    // ±0.1°: [65.805…, 66.005…].
+    EXPECT_TRUE(correct(a, "66.0"));   // 0.095 above
+    EXPECT_FALSE(correct(a, "66.01")); // 0.105 above
+    EXPECT_TRUE(correct(a, "65.81"));
+    EXPECT_FALSE(correct(a, "65.8")); // 0.105 below
+    EXPECT_TRUE(correct(a, "66"));    // an integer within the tolerance is right
+    // An integer is an exact claim: a wrong one is wrong, not rounded too coarsely.
+    const CheckResult whole = check(a, "65");
     EXPECT_EQ(whole.verdict, Verdict::Incorrect);
-    EXPECT_TRUE(has_note(whole, "too_few_significant_figures"));
-    EXPECT_TRUE(correct(a, "66", figures(2)));
-    EXPECT_FALSE(correct(a, "65", figures(2)));
+    EXPECT_TRUE(whole.notes.empty());
+    // The same ±0.1° at 135° (Example 7.3), where 3 significant figures would allow ±0.5°.
+    const Item b = item(Kind::Angle, {"[sqrt(2)/2, 0, sqrt(2)/2, 0]", "[0, 0, -1, 0]"});
+    EXPECT_TRUE(correct(b, "135.1"));
+    EXPECT_FALSE(correct(b, "135.11"));
+    EXPECT_TRUE(correct(b, "134.9"));
+    EXPECT_FALSE(correct(b, "134.5"));
+    EXPECT_FALSE(correct(b, "135.4"));
+    // Configurable in the key.
+    CheckPolicy wide;
+    wide.angle_degrees = 0.5;
+    EXPECT_TRUE(correct(a, "65.5", wide));
+    EXPECT_FALSE(correct(a, "65.4", wide));
     CheckPolicy tolerant;
     tolerant.absolute_tolerance = 0.5;
-    EXPECT_TRUE(correct(a, "66", tolerant));
+    EXPECT_TRUE(correct(a, "65.5", tolerant));
     EXPECT_FALSE(correct(a, "65.4", tolerant));
 }
 
-TEST(AnswerCheckerTolerance, AnglesInRadiansAreCheckedInRadians) {
-    const Item a = angle_7_1(); // 1.1502619… rad
+TEST(AnswerCheckerTolerance, AnglesInRadiansAreCheckedInDegrees) {
+    const Item a = angle_7_1(); // 1.1502619… rad; 0.1° is 0.0017453 rad
     const CheckResult r = check(a, "1.15 rad");
     EXPECT_EQ(r.verdict, Verdict::Correct);
     EXPECT_TRUE(has_note(r, "given_in_radians"));
     EXPECT_TRUE(correct(a, "1.150 rad"));
     EXPECT_TRUE(correct(a, "1.1503 radians"));
-    EXPECT_TRUE(correct(a, "1.1504 rad"));
-    EXPECT_TRUE(correct(a, "1.155 rad")); // 0.0047 rad above; the half unit is 0.005 rad
-    EXPECT_FALSE(correct(a, "1.156 rad")); // 0.0057 rad above
+    EXPECT_TRUE(correct(a, "1.1519 rad"));  // 0.00164 rad = 0.094° above
+    EXPECT_FALSE(correct(a, "1.1521 rad")); // 0.00184 rad = 0.105° above
     EXPECT_FALSE(correct(a, "1.16 rad"));
-    EXPECT_FALSE(correct(a, "1.2 rad")); // two figures
+    EXPECT_FALSE(correct(a, "1.2 rad"));
     const Item b = item(Kind::Angle, {"[sqrt(2)/2, 0, sqrt(2)/2, 0]", "[0, 0, -1, 0]"}); // Example 7.3: 135°
     EXPECT_TRUE(correct(b, "135"));
     EXPECT_TRUE(correct(b, "135.0\u00B0"));
     EXPECT_TRUE(correct(b, "3\u03C0/4"));
     EXPECT_TRUE(correct(b, "3pi/4 rad"));
     EXPECT_TRUE(correct(b, "2.356 rad"));
-    EXPECT_TRUE(correct(b, "134.9"));
-    EXPECT_TRUE(correct(b, "134.5")); // exactly half a unit of the third figure below 135
-    EXPECT_FALSE(correct(b, "134.4"));
     EXPECT_FALSE(correct(b, "\u03C0/2"));
+}
+
+TEST(AnswerCheckerTolerance, AVectorOrQuaternionIsJudgedByItsLargestComponent) {
+    const Item v = item(Kind::Rotate, {"(1,0,0)", "90", "(0,1,2)"}); // u' = (0, −2, 1)
+    // The 3rd figure of 2 is 0.01: every component within 0.005, the zero one too.
+    EXPECT_TRUE(correct(v, "(0.004, -2.004, 0.996)"));
+    EXPECT_TRUE(correct(v, "(0.005, -2.005, 0.995)")); // the half unit itself, decided exactly
+    EXPECT_FALSE(correct(v, "(0.006, -2, 1)"));
+    EXPECT_FALSE(correct(v, "(0, -2, 0.994)"));
+    // Example 6.1's rotation, [0.7071…, 0.5, 0, 0.5]: the 3rd figure of 0.707 is 0.001.
+    const Item r = rotation_6_1();
+    EXPECT_TRUE(correct(r, "[0.707, 0.5, 0.0004, 0.5]"));
+    EXPECT_TRUE(correct(r, "[0.7075, 0.5005, 0, 0.4995]"));
+    EXPECT_FALSE(correct(r, "[0.707, 0.5, 0, 0.5006]"));
+    // A matrix alike: 60° about z, largest component 1.
+    const Item m = item(Kind::Matrix, {"[sqrt(3)/2, 0, 0, 1/2]"});
+    EXPECT_TRUE(correct(m, "[[0.5, -0.866, 0.004], [0.866, 0.5, 0], [0, 0, 1]]"));
+    EXPECT_FALSE(correct(m, "[[0.5, -0.866, 0.006], [0.866, 0.5, 0], [0, 0, 1]]"));
+}
+
+TEST(AnswerCheckerTolerance, IntegersAreExactClaimsNotRoundings) {
+    // The unrotated vector for u' = (0, −2, 1): wrong, and no note about figures.
+    const Item v = item(Kind::Rotate, {"(1,0,0)", "90", "(0,1,2)"});
+    const CheckResult given = check(v, "(0, 1, 2)");
+    EXPECT_EQ(given.verdict, Verdict::Incorrect);
+    EXPECT_FALSE(has_note(given, "too_few_significant_figures"));
+    // 1 for √2/2 = 0.707… claims 1; 0.7 is a rounding, too coarse.
+    const Item d = dot_root2();
+    EXPECT_TRUE(check(d, "1").notes.empty());
+    EXPECT_TRUE(has_note(check(d, "0.7"), "too_few_significant_figures"));
 }
 
 TEST(AnswerCheckerNegated, MinusQIsTheSameRotation) {
@@ -212,13 +257,13 @@ TEST(AnswerCheckerNegated, MinusQIsTheSameRotation) {
         EXPECT_EQ(c.notes, (std::vector<std::string>{"negated_rotation"})) << text;
         EXPECT_FALSE(c.mistake.has_value()) << text;
     }
-    // Not when the key refuses it: then only the zero component is right.
+    // Not when the key refuses it: then only the zero component matches, which earns nothing.
     CheckPolicy strict = default_check_policy(Kind::Rotation);
     strict.accept_negated = false;
     const CheckResult c = check(r, "[-\u221A2/2, -1/2, 0, -1/2]", strict);
-    EXPECT_EQ(c.verdict, Verdict::PartiallyCorrect);
-    EXPECT_DOUBLE_EQ(c.score, 0.25);
-    EXPECT_EQ(c.notes, (std::vector<std::string>{"negated_rotation_refused"}));
+    EXPECT_EQ(c.verdict, Verdict::Incorrect);
+    EXPECT_DOUBLE_EQ(c.score, 0.0);
+    EXPECT_EQ(c.notes, (std::vector<std::string>{"negated_rotation_refused", "zeros_only"}));
     // Only rotations: −q of a product is simply wrong.
     const Item p = item(Kind::Product, {"[2,1,0,1]", "[3,1,2,1]"});
     const CheckResult minus = check(p, "[-4, -3, -4, -7]");
@@ -240,9 +285,26 @@ TEST(AnswerCheckerPartial, QuaternionComponents) {
     EXPECT_EQ(correctness(c), (std::vector<bool>{true, true, false, true}));
     EXPECT_FALSE(c.mistake.has_value());
     const CheckResult none = check(p, "[1, 1, 1, 1]");
+    EXPECT_TRUE(none.notes.empty());
     EXPECT_EQ(none.verdict, Verdict::Incorrect);
     EXPECT_DOUBLE_EQ(none.score, 0.0);
     EXPECT_EQ(correctness(none), (std::vector<bool>(4, false)));
+}
+
+TEST(AnswerCheckerPartial, ZerosMatchingZerosAloneEarnNothing) {
+    const Item v = item(Kind::Rotate, {"(1,0,0)", "90", "(0,1,2)"}); // u' = (0, −2, 1)
+    const CheckResult zeros = check(v, "(0, 5, 7)");
+    EXPECT_EQ(zeros.verdict, Verdict::Incorrect);
+    EXPECT_DOUBLE_EQ(zeros.score, 0.0);
+    EXPECT_EQ(correctness(zeros), (std::vector<bool>{true, false, false}));
+    EXPECT_EQ(credit(zeros), (std::vector<bool>(3, false)));
+    EXPECT_EQ(zeros.notes, (std::vector<std::string>{"zeros_only"}));
+    // With a nonzero component right, the zero counts too.
+    const CheckResult some = check(v, "(0, -2, 7)");
+    EXPECT_EQ(some.verdict, Verdict::PartiallyCorrect);
+    EXPECT_NEAR(some.score, 2.0 / 3.0, 1e-12);
+    EXPECT_EQ(credit(some), (std::vector<bool>{true, true, false}));
+    EXPECT_TRUE(some.notes.empty());
 }
 
 TEST(AnswerCheckerPartial, MatrixVectorAndPartsComponents) {
@@ -279,10 +341,18 @@ TEST(AnswerCheckerPartial, MatrixVectorAndPartsComponents) {
 TEST(AnswerCheckerMistakes, NamedWithTheComponentsThatAreWrong) {
     // Example 5.c.2 with the j cofactor added: the y component alone is wrong.
     const Item p = item(Kind::Product, {"[5,1,1,3]", "[2,2,0,1]"}); // [5, 13, 7, 9]
+    // The components it gets right follow from the mistake's rule as well: no credit, and a note says why.
     const CheckResult c = check(p, "[5, 13, -3, 9]");
-    EXPECT_EQ(c.verdict, Verdict::PartiallyCorrect);
+    EXPECT_EQ(c.verdict, Verdict::Incorrect);
     EXPECT_EQ(c.mistake, "product.j_cofactor_sign");
+    EXPECT_DOUBLE_EQ(c.score, 0.0);
     EXPECT_EQ(correctness(c), (std::vector<bool>{true, true, false, true}));
+    EXPECT_EQ(credit(c), (std::vector<bool>(4, false)));
+    EXPECT_TRUE(has_note(c, "mistake_no_credit"));
+    // The same answer with one more slip is no named mistake: its right components count.
+    const CheckResult other = check(p, "[5, 13, -3, 8]");
+    EXPECT_FALSE(other.mistake.has_value());
+    EXPECT_DOUBLE_EQ(other.score, 0.5);
     // q₂q₁ of Example 5.c.1.
     const Item q = item(Kind::Product, {"[2,1,0,1]", "[3,1,2,1]"});
     EXPECT_EQ(check(q, "[4, 7, 4, 3]").mistake, "product.order");
@@ -351,7 +421,8 @@ TEST(AnswerCheckerInvalid, UnreadableAnswersAreNeverWrong) {
 
 TEST(AnswerCheckerNotes, EveryNoteKeyIsListed) {
     const auto keys = all_note_keys();
-    for (const char* note : {"negated_rotation", "negated_rotation_refused", "given_in_radians", "too_few_significant_figures"}) {
+    for (const char* note : {"negated_rotation", "negated_rotation_refused", "given_in_radians", "too_few_significant_figures",
+                             "zeros_only", "mistake_no_credit"}) {
         EXPECT_NE(std::find(keys.begin(), keys.end(), note), keys.end()) << note;
     }
 }

@@ -21,22 +21,19 @@ inline std::string write_moodle_bank(const SheetHeader& header, const std::vecto
     return out.str();
 }
 
-// Half a unit of the 3rd significant figure; for an approximate answer at least
-// the key's absolute tolerance; 0 for an exact zero.
-inline double expected_tolerance(double value, const Solution& s) {
-    bool approximate = false;
-    for (const auto& v : s.answer.values) approximate = approximate || !v.is_exact();
-    double rule = 0;
-    const double x = std::fabs(value);
-    if (x != 0) {
-        int leading = static_cast<int>(std::floor(std::log10(x)));
-        // log10 of a double near a power of ten may be off by one.
-        if (std::pow(10.0, leading) > x * (1 + 1e-12)) --leading;
-        if (std::pow(10.0, leading + 1) <= x * (1 - 1e-12)) ++leading;
-        rule = 0.5 * std::pow(10.0, leading - 2);
-    }
-    if (approximate) rule = std::max(rule, s.answer.shape == AnswerShape::Angle ? 0.05 : 0.001);
-    return rule;
+// The tolerance of every component: for an angle 0.1°; else half a unit of the 3rd
+// significant figure of the answer's largest component (of the value for a scalar);
+// 0 when every component is zero.
+inline double expected_tolerance(const Solution& s) {
+    if (s.answer.shape == AnswerShape::Angle) return 0.1;
+    double x = 0;
+    for (const auto& v : s.answer.values) x = std::max(x, std::fabs(v.to_double()));
+    if (x == 0) return 0;
+    int leading = static_cast<int>(std::floor(std::log10(x)));
+    // log10 of a double near a power of ten may be off by one.
+    if (std::pow(10.0, leading) > x * (1 + 1e-12)) --leading;
+    if (std::pow(10.0, leading + 1) <= x * (1 - 1e-12)) ++leading;
+    return 0.5 * std::pow(10.0, leading - 2);
 }
 
 } // namespace qtutor::testing

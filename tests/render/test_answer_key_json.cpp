@@ -215,7 +215,15 @@ TEST(AnswerKeyJson, CheckSaysWhatTheCheckerNeeds) {
         const std::string kind = item.at("kind");
         EXPECT_EQ(check.at("accept_negated"), kind == "rotation" || kind == "exp") << kind;
         EXPECT_EQ(check.at("tolerance").at("significant_figures"), 3);
-        EXPECT_EQ(check.at("tolerance").contains("absolute"), item.at("answer").at("approximate").get<bool>()) << item.dump();
+        // One rule for exact and decimal answers alike: no absolute tolerance by default,
+        // degrees only for an angle, and the rule in words.
+        const json& tolerance = check.at("tolerance");
+        EXPECT_FALSE(tolerance.contains("absolute")) << item.at("id");
+        EXPECT_EQ(tolerance.contains("degrees"), shape == "angle") << item.at("id");
+        EXPECT_FALSE(tolerance.at("rule").get<std::string>().empty()) << item.at("id");
+        if (shape == "angle") {
+            EXPECT_EQ(tolerance.at("degrees"), 0.1);
+        }
     }
     EXPECT_EQ(shapes, (std::set<std::string>{"scalar", "angle", "quaternion", "vector", "matrix", "parts"}));
 }

@@ -132,7 +132,7 @@ TEST(MoodleImport, EveryGapHoldsTheKeysValueAndToleranceAndEveryBoxHasOneWidth) 
                     const double value = std::stod(moodle::stored_numerical_answer(right.answer));
                     const double tolerance = std::stod(*right.tolerance);
                     EXPECT_NEAR(value, expected[k], 1e-9 * std::max(1.0, std::fabs(expected[k]))) << name << " " << k;
-                    EXPECT_NEAR(tolerance, expected_tolerance(expected[k], solution), 1e-12) << name << " " << k;
+                    EXPECT_NEAR(tolerance, expected_tolerance(solution), 1e-12) << name << " " << k;
                     // The filler: 0%, as written and as stored, never inside the right answer's interval.
                     const auto& dummy = gap.alternatives[1];
                     EXPECT_EQ(dummy.fraction, 0.0);

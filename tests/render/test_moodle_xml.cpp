@@ -103,13 +103,7 @@ std::string answer_text(AnswerShape shape, const std::vector<double>& v) {
 }
 
 // The policy `qtutor check` applies to a key item made from this solution.
-CheckPolicy key_policy(const Solution& s) {
-    CheckPolicy policy = default_check_policy(s.problem.kind);
-    for (const auto& v : s.answer.values) {
-        if (!v.is_exact()) policy.absolute_tolerance = s.answer.shape == AnswerShape::Angle ? 0.05 : 0.001;
-    }
-    return policy;
-}
+CheckPolicy key_policy(const Solution& s) { return default_check_policy(s.problem.kind); }
 
 // Whether a rotation question asks for −q: q's first nonzero component is negative.
 bool expected_sign_flip(const Solution& s) {
@@ -260,7 +254,7 @@ TEST(MoodleXml, NumericalAnswersAndClozeGapsHoldTheSolvedValuesWithTheCheckersTo
                 }
                 for (std::size_t k = 0; k < expected.size(); ++k) {
                     const double e = expected[k].to_double();
-                    EXPECT_TRUE(same(tolerances[k], expected_tolerance(expected[k].to_double(), solution)))
+                    EXPECT_TRUE(same(tolerances[k], expected_tolerance(solution)))
                         << name << " component " << k << ": " << tolerances[k];
                     // The decimal written is the value, to far better than the tolerance.
                     EXPECT_NEAR(values[k], e, 1e-9 * std::max(1.0, std::fabs(e))) << name;

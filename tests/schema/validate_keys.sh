@@ -31,7 +31,7 @@ for level in easy medium hard; do
   keys+=("$work/roster-$level/answer-key.json" "$work/one-$level/answer-key.json")
 done
 
-# Broken copies: a product that accepts -q, and an approximate answer without an absolute tolerance.
+# Broken copies: a product that accepts -q, and an angle without its tolerance in degrees.
 python3 - "$work/roster-hard/answer-key.json" "$work" <<'PY'
 import json, sys
 key = json.load(open(sys.argv[1]))
@@ -41,8 +41,8 @@ product["check"]["accept_negated"] = True
 json.dump(key, open(sys.argv[2] + "/broken-negated.json", "w"))
 key = json.load(open(sys.argv[1]))
 items = [i for v in key["variants"] for i in v["items"]]
-approximate = next(i for i in items if i["answer"]["approximate"])
-del approximate["check"]["tolerance"]["absolute"]
+angle = next(i for i in items if i["answer"]["shape"] == "angle")
+del angle["check"]["tolerance"]["degrees"]
 json.dump(key, open(sys.argv[2] + "/broken-tolerance.json", "w"))
 PY
 broken=("$work/broken-negated.json" "$work/broken-tolerance.json")

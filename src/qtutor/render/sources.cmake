@@ -25,6 +25,7 @@ set(QTUTOR_RENDER_WEB_SOURCES
   key/answer_key_reader.cpp
   key/key_fields.cpp
   key/key_verification.cpp
+  key/policy_text.cpp
   report/check_report.cpp
   sheet/item_section.cpp
 )

@@ -17,11 +17,13 @@ namespace qtutor {
 
 namespace {
 
-constexpr std::array<std::string_view, 4> notes{{
+constexpr std::array<std::string_view, 6> notes{{
     "negated_rotation",
     "negated_rotation_refused",
     "given_in_radians",
     "too_few_significant_figures",
+    "zeros_only",
+    "mistake_no_credit",
 }};
 
 
@@ -101,37 +103,63 @@ int leading_exponent(const Number& target) {
     return n;
 }
 
-// Whether a literal is within half a unit of the target's figures-th significant figure
-// (in radians when the literal's digits are radians). A zero target has no significant
-// figures: only an exactly equal value matches it (rule 1).
-bool rounds_to_target(const Number& value, const Number& target, int figures, bool radians) {
-    const double t = radians ? target.to_double() * std::numbers::pi / 180.0 : target.to_double();
-    if (t == 0 || !std::isfinite(t)) return false;
-    const int leading = radians ? static_cast<int>(std::floor(std::log10(std::fabs(t)))) : leading_exponent(target);
-    return within_half_unit(value, target, leading - figures + 1, radians);
+// Rule 3's tolerance, the same for every value of one answer: degrees for an angle,
+// else half a unit in the decimal place `place`, from the size of the answer's largest
+// value (of the value itself for a scalar); no place when all of them are zero.
+// A mistake's "angle" may be no angle in degrees at all (a cosine, radians): against
+// one, a value must meet both rules, so that 0.707 (the dot product) and 0.785 (radians)
+// are told apart although they are within 0.1 of each other.
+struct Tolerance {
+    bool angle = false;
+    double degrees = 0;
+    std::optional<int> place;
+};
+
+enum class Target { Answer, Mistake };
+
+Tolerance tolerance_of(AnswerShape shape, const std::vector<Number>& targets, const CheckPolicy& policy, Target target) {
+    Tolerance t;
+    if (shape == AnswerShape::Angle) {
+        t.angle = true;
+        t.degrees = policy.angle_degrees;
+        if (target == Target::Answer) return t;
+    }
+    const Number* largest = nullptr;
+    for (const auto& v : targets) {
+        const double d = std::fabs(v.to_double());
+        if (std::isfinite(d) && d > 0 && (!largest || d > std::fabs(largest->to_double()))) largest = &v;
+    }
+    if (largest) t.place = leading_exponent(*largest) - policy.significant_figures + 1;
+    return t;
 }
 
-Comparison compare(const StudentAnswer& s, std::size_t i, const Number& value, const Number& target,
+bool within(const Number& value, const Number& target, const Tolerance& t) {
+    if (t.angle && !close(value.to_double(), target.to_double(), t.degrees)) return false;
+    if (t.angle && !t.place) return true;
+    return t.place && within_half_unit(value, target, *t.place, false);
+}
+
+Comparison compare(const StudentAnswer& s, std::size_t i, const Number& value, const Number& target, const Tolerance& t,
                    const CheckPolicy& policy) {
     if (value == target) return {true, false};
     if (policy.absolute_tolerance > 0 && close(value.to_double(), target.to_double(), policy.absolute_tolerance)) {
         return {true, false};
     }
+    if (within(value, target, t)) return {true, false};
+    // An integer or an expression claims an exact value; only a decimal fraction can be
+    // rounded too coarsely, and is worth the note when it is the target rounded at its own last digit.
     const std::optional<LiteralDigits>& digits = s.values[i].digits;
-    if (!digits) return {false, false};
-    if (digits->significant_figures >= policy.significant_figures) {
-        return {rounds_to_target(value, target, policy.significant_figures, s.radians), false};
-    }
-    // Too few figures: worth a note when the literal is the target rounded at its own last digit.
+    if (!digits || digits->decimal_places == 0) return {false, false};
     return {false, within_half_unit(value, target, -digits->decimal_places, s.radians)};
 }
 
-// Each value of the answer (negated first if asked) against the targets.
-std::vector<Comparison> compare_all(const StudentAnswer& s, const std::vector<Number>& targets, const CheckPolicy& policy,
-                                    bool negate) {
+// Each value of the answer (negated first if asked) against the targets, an answer of `shape`.
+std::vector<Comparison> compare_all(const StudentAnswer& s, AnswerShape shape, const std::vector<Number>& targets,
+                                    const CheckPolicy& policy, bool negate, Target target = Target::Answer) {
+    const Tolerance t = tolerance_of(shape, targets, policy, target);
     std::vector<Comparison> result;
     for (std::size_t i = 0; i < s.values.size() && i < targets.size(); ++i) {
-        result.push_back(compare(s, i, negate ? -s.values[i].value : s.values[i].value, targets[i], policy));
+        result.push_back(compare(s, i, negate ? -s.values[i].value : s.values[i].value, targets[i], t, policy));
     }
     result.resize(s.values.size());
     return result;
@@ -154,7 +182,7 @@ CheckResult invalid(const InvalidAnswer& a) {
 
 std::vector<ComponentResult> components_of(AnswerShape shape, const std::vector<Comparison>& c) {
     std::vector<ComponentResult> result;
-    for (std::size_t i = 0; i < c.size(); ++i) result.push_back({component_name(shape, i), c[i].equal});
+    for (std::size_t i = 0; i < c.size(); ++i) result.push_back({component_name(shape, i), c[i].equal, c[i].equal});
     return result;
 }
 
@@ -172,13 +200,10 @@ CheckPolicy default_check_policy(Kind kind) {
 
 std::span<const std::string_view> all_note_keys() { return notes; }
 
-double decimal_tolerance(const Number& expected, const CheckPolicy& policy) {
-    const double e = expected.to_double();
-    double half_unit = 0;
-    if (e != 0 && std::isfinite(e)) {
-        half_unit = 0.5 * std::pow(10.0, leading_exponent(expected) - policy.significant_figures + 1);
-    }
-    return std::max(half_unit, policy.absolute_tolerance);
+double decimal_tolerance(AnswerShape shape, std::span<const Number> values, const CheckPolicy& policy) {
+    const Tolerance t = tolerance_of(shape, std::vector<Number>(values.begin(), values.end()), policy, Target::Answer);
+    const double rule3 = t.angle ? t.degrees : t.place ? 0.5 * std::pow(10.0, *t.place) : 0.0;
+    return std::max(rule3, policy.absolute_tolerance);
 }
 
 namespace {
@@ -229,7 +254,7 @@ CheckResult check_answer_with(const Problem& problem, const Answer& expected, st
     if (s.shape != shape) {
         // Read only because a mistake has this shape: name it, or refuse the shape.
         for (const auto& m : mistakes()) {
-            if (m.shape == s.shape && all_equal(compare_all(s, m.values, policy, false), m.values.size())) {
+            if (m.shape == s.shape && all_equal(compare_all(s, m.shape, m.values, policy, false, Target::Mistake), m.values.size())) {
                 result.verdict = Verdict::Incorrect;
                 result.mistake = m.key;
                 for (std::size_t i = 0; i < answer_value_count(shape); ++i) result.components.push_back({component_name(shape, i), false});
@@ -239,28 +264,53 @@ CheckResult check_answer_with(const Problem& problem, const Answer& expected, st
         return invalid(std::get<InvalidAnswer>(read_answer(student_text, shape)));
     }
 
-    const std::vector<Comparison> direct = compare_all(s, expected.values, policy, false);
+    const std::vector<Comparison> direct = compare_all(s, shape, expected.values, policy, false);
     if (all_equal(direct, expected.values.size())) {
         result.verdict = Verdict::Correct;
         result.score = 1.0;
         result.components = components_of(shape, direct);
         return result;
     }
-    if (shape == AnswerShape::Quaternion && all_equal(compare_all(s, expected.values, policy, true), expected.values.size())) {
+    if (shape == AnswerShape::Quaternion && all_equal(compare_all(s, shape, expected.values, policy, true), expected.values.size())) {
         if (negation_allowed) {
             result.verdict = Verdict::Correct;
             result.score = 1.0;
-            result.components = components_of(shape, compare_all(s, expected.values, policy, true));
+            result.components = components_of(shape, compare_all(s, shape, expected.values, policy, true));
             add_note(result, "negated_rotation");
             return result;
         }
         if (negation_is_same_answer(problem.kind)) add_note(result, "negated_rotation_refused");
     }
 
-    result.components = components_of(shape, direct);
+    for (const auto& m : mistakes()) {
+        if (m.shape != shape) continue;
+        if (all_equal(compare_all(s, shape, m.values, policy, false, Target::Mistake), m.values.size()) ||
+            (negation_allowed && all_equal(compare_all(s, shape, m.values, policy, true, Target::Mistake), m.values.size()))) {
+            result.mistake = m.key;
+            break;
+        }
+    }
+    // Credit for the work the answer shows: none for the components a named mistake's
+    // rule gets right as well (the whole answer follows that rule), and none for zeros
+    // matching zeros when no nonzero component is right.
+    std::vector<bool> credit(direct.size());
+    bool nonzero_right = false;
+    for (std::size_t i = 0; i < direct.size(); ++i) {
+        credit[i] = direct[i].equal;
+        if (direct[i].equal && expected.values[i].sign() != 0) nonzero_right = true;
+    }
+    const bool any_equal = std::find(credit.begin(), credit.end(), true) != credit.end();
+    if (any_equal && result.mistake) {
+        std::fill(credit.begin(), credit.end(), false);
+        add_note(result, "mistake_no_credit");
+    } else if (any_equal && !nonzero_right) {
+        std::fill(credit.begin(), credit.end(), false);
+        add_note(result, "zeros_only");
+    }
     bool any_right = false;
     for (std::size_t i = 0; i < direct.size(); ++i) {
-        if (direct[i].equal) {
+        result.components.push_back({component_name(shape, i), direct[i].equal, credit[i]});
+        if (credit[i]) {
             any_right = true;
             result.score += weight(shape, i);
         } else if (direct[i].too_few_figures) {
@@ -268,14 +318,6 @@ CheckResult check_answer_with(const Problem& problem, const Answer& expected, st
         }
     }
     result.verdict = any_right ? Verdict::PartiallyCorrect : Verdict::Incorrect;
-    for (const auto& m : mistakes()) {
-        if (m.shape != shape) continue;
-        if (all_equal(compare_all(s, m.values, policy, false), m.values.size()) ||
-            (negation_allowed && all_equal(compare_all(s, m.values, policy, true), m.values.size()))) {
-            result.mistake = m.key;
-            break;
-        }
-    }
     return result;
 }
 

@@ -15,46 +15,55 @@
 
 namespace qtutor {
 
-// How an answer key item wants its answers judged.
+// How an answer key item wants its answers judged: a tolerance a teacher can state.
 //
-// When a student's value counts as equal to the expected value e (exact or
-// approximate), in this order:
-//  1. Exactly equal: a value written exactly (√2/2, 1/√2, 0.5·√2, \frac{1}{\sqrt{2}},
-//     and also a literal such as 0.5 or 14) against an exact e; against an
-//     approximate e, equal to 1e-9 relative.
-//  2. Within absolute_tolerance of e, when the key gives one (> 0), however the
-//     value was written. For angles the tolerance is in degrees.
-//  3. A number literal (0.707, 65.9, 66, −0.7071; see StudentAnswer) is a rounded
-//     value: it counts when it has at least significant_figures significant figures
-//     and lies within half a unit of e's significant_figures-th significant figure.
-//     So at 3 figures, against √2/2 = 0.707106… (a unit of 0.001) 0.707, 0.7071 and
-//     0.7072 count, 0.708 does not, and 0.71 has too few figures; against 65.905…°
-//     (a unit of 0.1) 65.9, 65.90 and 65.91 count, 65.8 does not, 66 has too few
-//     figures. Digits beyond the required ones are not held against the student.
-//     Exact e are compared exactly, and the half unit itself counts (7/8 at two
-//     figures accepts 0.87 and 0.88). A zero e is matched only by rule 1. For an
-//     angle written in radians (1.15 rad) the figures are those of e in radians.
-// Other expressions (1.414/2, 0.7·√2) are exact values, compared by rules 1 and 2.
+// A student's value counts as equal to the expected value e (exact or approximate)
+// when, in this order:
+//  1. It is exactly equal: a value written exactly (√2/2, 1/√2, 0.5·√2,
+//     \frac{1}{\sqrt{2}}, and also a literal such as 0.5 or 14) against an exact e;
+//     against an approximate e, equal to 1e-9 relative.
+//  2. It lies within absolute_tolerance of e, when the key gives one (> 0).
+//  3. It lies within the answer's tolerance, however it was written:
+//     - an angle: within angle_degrees of e (±0.1° by default), at 19° as at 127°;
+//     - a quaternion, vector, matrix or parts: within half a unit of the
+//       significant_figures-th significant figure of the expected answer's largest
+//       component, the same for every component, so the answer is judged relative to
+//       its size: next to 6.352 (a unit of 0.01) 0.0097 and 0.01 count for 0.00966;
+//     - a scalar (norm, length, dot): within half a unit of e's own
+//       significant_figures-th significant figure (at 3 figures, 0.707 and 0.7072 for
+//       √2/2, not 0.708).
+//     Exact values are compared exactly, and the half unit itself counts (7/8 at two
+//     figures accepts 0.87 and 0.88). A zero scalar, or an answer whose components are
+//     all zero, is matched only by rules 1 and 2.
+// A value that does not count gets the note "too_few_significant_figures" only when it
+// is a decimal fraction (0.71) that is e rounded at its own last digit: an integer
+// (3, 66) or an expression (1.414/2) is an exact claim, and is simply wrong.
 struct CheckPolicy {
     int significant_figures = 3;
+    double angle_degrees = 0.1;
     double absolute_tolerance = 0;
     // Accept −q for a quaternion answer, with the note "negated_rotation": q and −q
     // are the same rotation (for the kinds of NegatedAnswer::SameRotation: rotation, exp).
     bool accept_negated = false;
 };
 
-// The policy a key should use by default for a kind: 3 significant figures, no
-// absolute tolerance, −q accepted for the kinds of NegatedAnswer::SameRotation.
+// The policy a key should use by default for a kind: 3 significant figures, ±0.1°,
+// no absolute tolerance, −q accepted for the kinds of NegatedAnswer::SameRotation.
 CheckPolicy default_check_policy(Kind kind);
 
 enum class Verdict { Correct, PartiallyCorrect, Incorrect, Invalid };
 
-// One component of the answer and whether it is right. Names: "value" (scalar),
-// "angle", "w" "x" "y" "z" (quaternion), "x" "y" "z" (vector), "R[1][1]" ..
-// "R[3][3]" (matrix, row then column), "real part" "vector part x" .. "vector part z".
+// One component of the answer, whether it is right, and whether it earns its share
+// of the score. Names: "value" (scalar), "angle", "w" "x" "y" "z" (quaternion), "x"
+// "y" "z" (vector), "R[1][1]" .. "R[3][3]" (matrix, row then column), "real part"
+// "vector part x" .. "vector part z".
 struct ComponentResult {
     std::string name;
     bool correct = false;
+    // False for a right component that earns nothing: one a named mistake's rule
+    // gets right too, or a zero matching a zero when no nonzero component is right
+    // (the notes "mistake_no_credit" and "zeros_only" say so).
+    bool credited = false;
 };
 
 // The outcome of checking one answer.
@@ -95,11 +104,11 @@ CheckResult check_answer(const Solution& solution, std::string_view student_text
 // Every note key check_answer can give.
 std::span<const std::string_view> all_note_keys();
 
-// How far from `expected` a decimal may lie and still count under rules 2 and 3
-// above, for a question that can only state one interval (Moodle's numerical
-// answers): the larger of the policy's absolute tolerance and half a unit of
-// expected's significant_figures-th significant figure; 0 for a zero expected
-// without an absolute tolerance (only 0 itself counts).
-double decimal_tolerance(const Number& expected, const CheckPolicy& policy);
+// How far from its expected value any component of an answer of `shape` with the
+// expected `values` may lie and still count under rules 2 and 3 above, for a question
+// that can only state one interval per value (Moodle's numerical answers and gaps):
+// the larger of the policy's absolute tolerance and rule 3's; 0 for a zero scalar or
+// an all-zero answer without an absolute tolerance (only 0 itself counts).
+double decimal_tolerance(AnswerShape shape, std::span<const Number> values, const CheckPolicy& policy);
 
 } // namespace qtutor

@@ -7,6 +7,7 @@
 
 #include "qtutor/core/check/answer_checker.hpp"
 #include "qtutor/core/model/kind.hpp"
+#include "qtutor/render/key/policy_text.hpp"
 #include "qtutor/render/print/answer_display.hpp"
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/render/solution/json_renderer.hpp"
@@ -34,8 +35,11 @@ std::vector<std::string_view> operand_names(const Problem& problem) {
 
 json check(const Solution& solution) {
     const CheckPolicy policy = answer_key_policy(solution);
+    const AnswerShape shape = solution.answer.shape;
     json tolerance{{"significant_figures", policy.significant_figures}};
+    if (shape == AnswerShape::Angle) tolerance["degrees"] = policy.angle_degrees;
     if (policy.absolute_tolerance > 0) tolerance["absolute"] = policy.absolute_tolerance;
+    tolerance["rule"] = tolerance_rule(shape, policy);
     return {{"shape", answer_shape_name(solution.answer.shape)},
             {"components", answer_value_count(solution.answer.shape)},
             {"tolerance", std::move(tolerance)},
@@ -50,15 +54,9 @@ json student_json(const SheetVariant& variant) {
 } // namespace
 
 CheckPolicy answer_key_policy(const Solution& solution) {
-    // The kind's default: 3 significant figures, and −q for the kinds whose answer is a rotation.
-    CheckPolicy policy = default_check_policy(solution.problem.kind);
-    // Decimal tolerance a checker applies to approximate answers: angles in degrees
-    // are written with fewer places than other values.
-    const auto& values = solution.answer.values;
-    if (std::any_of(values.begin(), values.end(), [](const Number& n) { return !n.is_exact(); })) {
-        policy.absolute_tolerance = solution.answer.shape == AnswerShape::Angle ? 0.05 : 0.001;
-    }
-    return policy;
+    // The kind's default: 3 significant figures (of the largest component for a
+    // quaternion, vector or matrix), ±0.1° for angles, −q for the kinds whose answer is a rotation.
+    return default_check_policy(solution.problem.kind);
 }
 
 std::vector<std::string> solve_operands(const Problem& problem) {

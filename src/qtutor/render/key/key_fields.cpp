@@ -9,6 +9,20 @@ namespace {
 constexpr std::int64_t max_points = 1000;
 constexpr std::int64_t max_number = 1'000'000;
 constexpr double max_absolute_tolerance = 1.0;
+constexpr double max_angle_degrees = 5.0;
+
+// check.tolerance.NAME when the key has it: a number above 0 and at most `max`.
+std::optional<double> optional_tolerance(const ItemFields& f, const json& tolerance, const std::string& name, double max) {
+    const auto it = tolerance.find(name);
+    if (it == tolerance.end()) return std::nullopt;
+    const std::string where = "check.tolerance." + name;
+    if (!it->is_number()) f.fail(where, fmt::format("expected a number, found {}", type_name(*it)));
+    const double value = it->get<double>();
+    if (!(value > 0 && value <= max)) {
+        f.fail(where, fmt::format("{} is out of range (above 0, at most {})", it->dump(), max));
+    }
+    return value;
+}
 
 } // namespace
 
@@ -57,15 +71,9 @@ KeyItem read_item_fields(const ItemFields& f, json& item, json& stored_answer) {
     }
     k.policy.significant_figures = static_cast<int>(f.integer("check.tolerance.significant_figures", 1, 17));
     const json& tolerance = f.field("check.tolerance");
-    if (const auto it = tolerance.find("absolute"); it != tolerance.end()) {
-        if (!it->is_number()) f.fail("check.tolerance.absolute", fmt::format("expected a number, found {}", type_name(*it)));
-        const double a = it->get<double>();
-        if (!(a > 0 && a <= max_absolute_tolerance)) {
-            f.fail("check.tolerance.absolute", fmt::format("{} is out of range (above 0, at most {})", it->dump(),
-                                                           max_absolute_tolerance));
-        }
-        k.policy.absolute_tolerance = a;
-    }
+    if (const auto a = optional_tolerance(f, tolerance, "absolute", max_absolute_tolerance)) k.policy.absolute_tolerance = *a;
+    // A key written before angles had their own tolerance has none: the default then.
+    if (const auto d = optional_tolerance(f, tolerance, "degrees", max_angle_degrees)) k.policy.angle_degrees = *d;
     // The checker takes it from the kind, as it re-derives the answer from the operands:
     // a key that says otherwise was edited by hand.
     k.policy.accept_negated = f.boolean("check.accept_negated");

@@ -6,6 +6,7 @@
 
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/render/print/answer_display.hpp"
+#include "qtutor/render/key/policy_text.hpp"
 #include "qtutor/render/report/check_report.hpp"
 #include "qtutor/catalog/mistake_catalog.hpp"
 #include "qtutor/catalog/phrase_source.hpp"
@@ -92,6 +93,8 @@ std::string practice_welcome(const PracticeOptions& options, const GeneratorSpec
     out += wrap_words("Type your answer in any notation ([1, 2, 3, 4], 1 + 2i + 3j + 4k, √2/2, 65.9°), "
                       "or hint, steps, skip, quit, help.",
                       "", 0, page_width);
+    // The numbers of the policy the session checks with (every kind's default has them).
+    out += wrap_words(answering_policy(CheckPolicy{}), "", 0, page_width);
     return out;
 }
 

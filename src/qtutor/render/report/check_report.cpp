@@ -73,6 +73,7 @@ std::string components_line(const CheckResult& result) {
     std::string line;
     for (const auto& c : result.components) {
         line += (line.empty() ? "" : ", ") + c.name + (c.correct ? " \u2713" : " \u2717");
+        if (c.correct && !c.credited) line += " (no credit)";
     }
     return line;
 }
@@ -154,7 +155,7 @@ json check_result_json(const CheckResult& result, const Solution& solution, bool
     out["verdict"] = verdict_key(result.verdict);
     out["score"] = result.score;
     json components = json::array();
-    for (const auto& c : result.components) components.push_back({{"name", c.name}, {"correct", c.correct}});
+    for (const auto& c : result.components) components.push_back({{"name", c.name}, {"correct", c.correct}, {"credited", c.credited}});
     out["components"] = std::move(components);
     out["mistake"] = result.mistake ? text_json(*result.mistake) : json(nullptr);
     json notes = json::array();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -150,8 +151,7 @@ constexpr double gap_value_limit = 1e90;
 // One cloze gap: {weight:NUMERICAL:=value:tolerance~%0%filler:0}, the right
 // answer first (Moodle grades by the first answer whose interval holds the
 // response). Numbers only: nothing in them needs Moodle's escapes of } # ~ / " \.
-std::string gap(int weight, const Number& value, const CheckPolicy& policy) {
-    const double tolerance = decimal_tolerance(value, policy);
+std::string gap(int weight, const Number& value, double tolerance) {
     if (!(std::fabs(value.to_double()) + tolerance < gap_value_limit)) {
         throw std::logic_error("cloze gap: a value too large for Moodle's fixed-width boxes");
     }
@@ -196,7 +196,9 @@ std::string cloze_answer(const Answer& answer, int points, const CheckPolicy& po
         throw std::logic_error("cloze_answer: points that do not split into whole points for each box");
     }
     // Each box worth its component's share of the points, so Moodle's mark (the sum) is the sheet's.
-    auto g = [&](std::size_t i) { return gap(component_points(answer.shape, i, points), v.at(i), policy); };
+    // One tolerance for every box, from the size of the whole answer, as `qtutor check` judges it.
+    const double tolerance = decimal_tolerance(answer.shape, v, policy);
+    auto g = [&](std::size_t i) { return gap(component_points(answer.shape, i, points), v.at(i), tolerance); };
     switch (answer.shape) {
     case AnswerShape::Quaternion:
         return "<p>" + label(left_side(answer.display), html) + "[ " + g(0) + " , " + g(1) + " , " + g(2) + " , " +
@@ -229,14 +231,15 @@ std::string cloze_answer(const Answer& answer, int points, const CheckPolicy& po
 }
 
 // <answer> of a numerical question.
-std::string numerical_answer(int fraction, const Number& value, const CheckPolicy& policy, std::string_view feedback) {
+std::string numerical_answer(int fraction, const Number& value, AnswerShape shape, const CheckPolicy& policy,
+                             std::string_view feedback) {
     return fmt::format("    <answer fraction=\"{}\" format=\"moodle_auto_format\">\n"
                        "      <text>{}</text>\n"
                        "{}"
                        "      <tolerance>{}</tolerance>\n"
                        "    </answer>\n",
                        fraction, moodle_number(value.to_double()), html_field("feedback", feedback, "      "),
-                       moodle_number(decimal_tolerance(value, policy)));
+                       moodle_number(decimal_tolerance(shape, std::span(&value, 1), policy)));
 }
 
 // The 0-fraction answers: the values the kind's common mistakes give, when they
@@ -252,18 +255,18 @@ std::string mistake_answers(const Solution& solution, const CheckPolicy& policy)
     const Number& right = solution.answer.values.at(0);
     std::string out;
     // The intervals written so far, as (value, tolerance).
-    std::vector<std::pair<double, double>> taken{{right.to_double(), decimal_tolerance(right, policy)}};
+    std::vector<std::pair<double, double>> taken{{right.to_double(), decimal_tolerance(solution.answer.shape, std::span(&right, 1), policy)}};
     for (const auto& m : mistakes) {
         if (m.shape != solution.answer.shape || m.values.size() != 1) continue;
         const double value = m.values[0].to_double();
-        const double tolerance = decimal_tolerance(m.values[0], policy);
+        const double tolerance = decimal_tolerance(m.shape, m.values, policy);
         const bool overlaps = std::any_of(taken.begin(), taken.end(), [&](const std::pair<double, double>& t) {
             return std::fabs(value - t.first) <= tolerance + t.second;
         });
         if (overlaps || !has_mistake_text(m.key)) continue;
         taken.emplace_back(value, tolerance);
         const MistakeText text = mistake_text(m.key);
-        out += numerical_answer(0, m.values[0], policy,
+        out += numerical_answer(0, m.values[0], m.shape, policy,
                                 "<p><strong>" + html_text(text.name) + "</strong>: " + html_text(text.feedback) + "</p>");
     }
     return out;
@@ -383,7 +386,7 @@ void MoodleXmlWriter::add(const SheetVariant& variant) {
         if (numerical) text += fmt::format("    <defaultgrade>{}</defaultgrade>\n", item.points);
         text += fmt::format("    <penalty>{}</penalty>\n    <hidden>0</hidden>\n", penalty);
         if (numerical) {
-            text += numerical_answer(100, solution.answer.values.at(0), policy, "");
+            text += numerical_answer(100, solution.answer.values.at(0), shape, policy, "");
             text += mistake_answers(solution, policy);
             // No units: the question text asks for a plain number.
             text += "    <unitgradingtype>0</unitgradingtype>\n    <unitpenalty>0.1000000</unitpenalty>\n"
