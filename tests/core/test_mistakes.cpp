@@ -93,14 +93,23 @@ TEST(MistakeValues, NormLengthNormalizeConjugateInverse) {
     const auto len = mistakes_of(Kind::Length, {"[1,0,1,-1]"});
     EXPECT_TRUE(gives(len, "length.is_norm", AnswerShape::Scalar, {3}));
     EXPECT_TRUE(gives(len, "length.negative_squares", AnswerShape::Scalar, {1}));
-    // N = 1: the norm and the length agree, nothing to tell apart.
-    EXPECT_TRUE(mistakes_of(Kind::Norm, {"[1,0,0,0]"}).empty());
+    EXPECT_TRUE(gives(norm, "norm.vector_only", AnswerShape::Scalar, {13}));
+    EXPECT_TRUE(gives(len, "length.vector_only", AnswerShape::Scalar, {root(2)}));
+    // N = 1: the norm and the length agree, nothing to tell apart; only leaving a out does.
+    const auto unit = mistakes_of(Kind::Norm, {"[1,0,0,0]"});
+    ASSERT_EQ(unit.size(), 1u);
+    EXPECT_TRUE(gives(unit, "norm.vector_only", AnswerShape::Scalar, {0}));
 
     const auto normalize = mistakes_of(Kind::Normalize, {"[1,1,2,-1]"});
     EXPECT_TRUE(gives(normalize, "normalize.divide_by_norm", Q, {frac(1, 7), frac(1, 7), frac(2, 7), frac(-1, 7)}));
     const auto conj = mistakes_of(Kind::Conjugate, {"[2,3,-5,7]"});
     EXPECT_TRUE(gives(conj, "conjugate.real_negated", Q, {-2, -3, 5, -7}));
-    EXPECT_TRUE(mistakes_of(Kind::Conjugate, {"[0,3,-5,7]"}).empty()); // a = 0: −a = a
+    EXPECT_TRUE(gives(conj, "conjugate.unchanged", Q, {2, 3, -5, 7}));
+    EXPECT_TRUE(gives(conj, "conjugate.real_only", Q, {-2, 3, -5, 7}));
+    // a = 0: −q is q̃ and [−a, x, y, z] is q, so only q copied unchanged is left to name.
+    const auto pure = mistakes_of(Kind::Conjugate, {"[0,3,-5,7]"});
+    ASSERT_EQ(pure.size(), 1u);
+    EXPECT_TRUE(gives(pure, "conjugate.unchanged", Q, {0, 3, -5, 7}));
 
     const auto inv = mistakes_of(Kind::Inverse, {"[1,2,2,1]"}); // Example 4.2, N = 10
     EXPECT_TRUE(gives(inv, "inverse.no_conjugate", Q, {frac(1, 10), frac(1, 5), frac(1, 5), frac(1, 10)}));
@@ -108,6 +117,7 @@ TEST(MistakeValues, NormLengthNormalizeConjugateInverse) {
                       {root(10, Rational(1, 10)), root(10, Rational(-2, 10)), root(10, Rational(-2, 10)), root(10, Rational(-1, 10))}));
     EXPECT_TRUE(gives(inv, "inverse.real_negated", Q, {frac(-1, 10), frac(-1, 5), frac(-1, 5), frac(-1, 10)}));
     EXPECT_TRUE(gives(inv, "inverse.no_divide", Q, {1, -2, -2, -1}));
+    EXPECT_TRUE(gives(inv, "inverse.unchanged", Q, {1, 2, 2, 1}));
 }
 
 TEST(MistakeValues, PartsSumsDotAndVector) {
@@ -134,6 +144,11 @@ TEST(MistakeValues, RotationAndExponential) {
         const double c = std::cos(60.0);
         const double s = std::sin(60.0);
         EXPECT_TRUE(gives(m, "rotation.degrees_as_radians", Q, {approx(c), approx(s / 3), approx(2 * s / 3), approx(2 * s / 3)}));
+        // The exponential form without sin(θ/2): [cos 60°, v̂].
+        EXPECT_EQ(has(m, "exp.no_sin"), kind == Kind::Exp);
+        if (kind == Kind::Exp) {
+            EXPECT_TRUE(gives(m, "exp.no_sin", Q, {frac(1, 2), frac(1, 3), frac(2, 3), frac(2, 3)}));
+        }
     }
     // Example 6.3, 180° about (1, 2, 2): θ gives [−1, 0, 0, 0] and swapping sin and cos
     // [1, 0, 0, 0], the same rotation, so only the first is named.
@@ -156,6 +171,8 @@ TEST(MistakeValues, AngleBetweenQuaternions) {
     const auto n = mistakes_of(Kind::Angle, {"[1,1,0,0]", "[1,0,0,0]"}); // 45°
     EXPECT_TRUE(gives(n, "angle.no_acos", AnswerShape::Angle, {root(2, Rational(1, 2))}));
     EXPECT_TRUE(gives(n, "angle.not_normalized", AnswerShape::Angle, {0}));
+    EXPECT_TRUE(gives(n, "angle.doubled", AnswerShape::Angle, {90}));
+    EXPECT_TRUE(gives(n, "angle.supplement", AnswerShape::Angle, {135})); // the angle with −q₂
     EXPECT_FALSE(has(mistakes_of(Kind::Angle, {"[2,1,0,0]", "[3,0,0,1]"}), "angle.not_normalized")); // acos 6
 }
 
@@ -165,6 +182,10 @@ TEST(MistakeValues, RotatingAVector) {
     EXPECT_TRUE(gives(by_q, "rotate.conjugate_first", AnswerShape::Vector, {0, 2, -1}));
     EXPECT_TRUE(gives(by_q, "rotate.no_conjugate", AnswerShape::Vector, {0, 1, 2}));
     EXPECT_FALSE(has(by_q, "rotate.not_normalized"));
+    // u ⟂ the axis: q[0, u] has real part 0, a vector, so no quaternion given for one.
+    EXPECT_FALSE(has(by_q, "rotate.half_product"));
+    const Number r2h = root(2, Rational(1, 2));
+    EXPECT_TRUE(gives(mistakes_of(Kind::Rotate, {"[1,1,0,0]", "(1,1,0)"}), "rotate.half_product", Q, {-r2h, r2h, r2h, r2h}));
     const auto by_axis = mistakes_of(Kind::Rotate, {"(1,0,0)", "90", "(0,1,2)"});
     EXPECT_TRUE(gives(by_axis, "rotate.conjugate_first", AnswerShape::Vector, {0, 2, -1}));
     EXPECT_TRUE(gives(by_axis, "rotation.full_angle", AnswerShape::Vector, {0, -1, -2}));
@@ -329,9 +350,18 @@ Problem random_problem(Kind kind, qtutor::testing::RandomInputs& rng) {
 
 TEST(MistakeNamed, EveryMistakeOnGeneratedAndRandomExercises) {
     Tally tally;
+    // Issue 15's mistakes, each named on the generated exercises of every level.
+    const std::vector<std::string> every_level = {"conjugate.unchanged", "conjugate.real_only", "inverse.unchanged",
+                                                  "angle.doubled", "angle.supplement", "exp.no_sin", "norm.vector_only",
+                                                  "length.vector_only", "rotate.half_product"};
     for (const Difficulty d : all_difficulties) {
+        const std::map<std::string, int> before = tally.exact;
         for (std::uint64_t seed = 0; seed < 4; ++seed) {
             for (const auto& e : generate_exercises(all_slugs(), 4, d, generator_spec(), 1000 + seed)) check_exercise(e.problem, tally);
+        }
+        for (const std::string& key : every_level) {
+            const auto was = before.find(key);
+            EXPECT_GE(tally.exact[key] - (was == before.end() ? 0 : was->second), 1) << key << " at " << difficulty_name(d);
         }
     }
     const int generated = tally.exercises;
@@ -358,7 +388,9 @@ TEST(MistakeNamed, TheRequiredMistakesAreAllThere) {
                             "conjugate.real_negated", "inverse.real_negated", "norm.is_length", "length.is_norm",
                             "rotation.full_angle", "rotation.axis_not_normalized", "rotation.sin_cos_swapped",
                             "rotation.degrees_as_radians", "angle.no_acos", "angle.radians", "rotate.conjugate_first",
-                            "rotate.no_conjugate", "matrix.transposed", "rodrigues.transposed", "dot.as_product"}) {
+                            "rotate.no_conjugate", "matrix.transposed", "rodrigues.transposed", "dot.as_product",
+                            "conjugate.unchanged", "inverse.unchanged", "angle.doubled", "angle.supplement",
+                            "exp.no_sin", "rotation.full_angle", "norm.vector_only", "rotate.half_product"}) {
         EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
     }
     const std::set<std::string_view> unique(keys.begin(), keys.end());

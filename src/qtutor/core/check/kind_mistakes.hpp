@@ -52,6 +52,7 @@ void combine_mistakes(Collector& c, const Problem& p);
 void product_mistakes(Collector& c, const Problem& p);
 // The mistakes of writing the rotation quaternion of an axis and an angle: rotation and exp.
 void rotation_mistakes(Collector& c, const Problem& p);
+void exp_mistakes(Collector& c, const Problem& p);
 void angle_mistakes(Collector& c, const Problem& p);
 void vector_mistakes(Collector& c, const Problem& p);
 void rotate_mistakes(Collector& c, const Problem& p);

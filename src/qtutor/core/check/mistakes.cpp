@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "qtutor/core/base/errors.hpp"
@@ -27,14 +28,19 @@ constexpr auto keys = std::to_array<std::string_view>({
     "from_parts.scalar_last",
     "norm.is_length",
     "norm.negative_squares",
+    "norm.vector_only",
     "length.is_norm",
     "length.negative_squares",
+    "length.vector_only",
     "normalize.divide_by_norm",
     "conjugate.real_negated",
+    "conjugate.unchanged",
+    "conjugate.real_only",
     "inverse.no_conjugate",
     "inverse.divide_by_length",
     "inverse.real_negated",
     "inverse.no_divide",
+    "inverse.unchanged",
     "dot.as_product",
     "dot.vector_only",
     "add.difference",
@@ -48,13 +54,17 @@ constexpr auto keys = std::to_array<std::string_view>({
     "rotation.axis_not_normalized",
     "rotation.sin_cos_swapped",
     "rotation.degrees_as_radians",
+    "exp.no_sin",
     "angle.no_acos",
     "angle.radians",
     "angle.not_normalized",
+    "angle.doubled",
+    "angle.supplement",
     "vector.zero_last",
     "rotate.conjugate_first",
     "rotate.no_conjugate",
     "rotate.not_normalized",
+    "rotate.half_product",
     "matrix.transposed",
     "matrix.not_normalized",
     "rodrigues.transposed",
@@ -159,12 +169,14 @@ void norm_mistakes(Collector& c, const Problem& p) {
     const Quaternion& q = p.quaternions.at(0);
     c.add("norm.is_length", [&] { return std::vector<Number>{length(q)}; });
     c.add("norm.negative_squares", [&] { return std::vector<Number>{signed_squares(q)}; });
+    c.add("norm.vector_only", [&] { return std::vector<Number>{norm_squared(Quaternion::pure(q.vector()))}; });
 }
 
 void length_mistakes(Collector& c, const Problem& p) {
     const Quaternion& q = p.quaternions.at(0);
     c.add("length.is_norm", [&] { return std::vector<Number>{norm_squared(q)}; });
     c.add("length.negative_squares", [&] { return std::vector<Number>{signed_squares(q).sqrt()}; });
+    c.add("length.vector_only", [&] { return std::vector<Number>{length(Quaternion::pure(q.vector()))}; });
 }
 
 void normalize_mistakes(Collector& c, const Problem& p) {
@@ -175,6 +187,8 @@ void normalize_mistakes(Collector& c, const Problem& p) {
 void conjugate_mistakes(Collector& c, const Problem& p) {
     const Quaternion& q = p.quaternions.at(0);
     c.add("conjugate.real_negated", [&] { return values_of(-q); });
+    c.add("conjugate.unchanged", [&] { return values_of(q); });
+    c.add("conjugate.real_only", [&] { return values_of(-conjugate(q)); });
 }
 
 void inverse_mistakes(Collector& c, const Problem& p) {
@@ -183,6 +197,7 @@ void inverse_mistakes(Collector& c, const Problem& p) {
     c.add("inverse.divide_by_length", [&] { return values_of(conjugate(q) / length(q)); });
     c.add("inverse.real_negated", [&] { return values_of(-q / norm_squared(q)); });
     c.add("inverse.no_divide", [&] { return values_of(conjugate(q)); });
+    c.add("inverse.unchanged", [&] { return values_of(q); });
 }
 
 void dot_mistakes(Collector& c, const Problem& p) {
@@ -245,6 +260,10 @@ void angle_mistakes(Collector& c, const Problem& p) {
         return std::vector<Number>{Number::approximate(acos_of(d).degrees.to_double() * std::numbers::pi / 180.0)};
     });
     c.add("angle.not_normalized", [&] { return std::vector<Number>{acos_of(dot(q1, q2)).degrees}; });
+    // Twice the angle (the rotation between the two orientations turns by about that), and
+    // 180° − θ, the angle with −q₂, which is the same rotation as q₂.
+    c.add("angle.doubled", [&] { return std::vector<Number>{Number(2) * acos_of(d).degrees}; });
+    c.add("angle.supplement", [&] { return std::vector<Number>{Number(180) - acos_of(d).degrees}; });
 }
 
 void vector_mistakes(Collector& c, const Problem& p) {
@@ -261,8 +280,18 @@ void rotate_mistakes(Collector& c, const Problem& p) {
     if (!p.quaternions.empty()) {
         const Quaternion& raw = p.quaternions[0];
         c.add("rotate.not_normalized", [&] { return values_of(sandwich(raw, u, conjugate(raw))); });
-        return;
     }
+    // Only the first product, q[0, u⃗], without q̃: a quaternion whose real part is not 0
+    // (with −q̂ • u⃗ = 0 it would read as a vector, and be no quaternion given for one).
+    std::optional<Quaternion> half_product;
+    try {
+        half_product = q * Quaternion::pure(u);
+        if (half_product->w.sign() == 0) half_product.reset();
+    } catch (const Error&) {
+        // too large for exact arithmetic: no such mistake to name
+    }
+    if (half_product) c.add("rotate.half_product", AnswerShape::Quaternion, [&] { return values_of(*half_product); });
+    if (!p.quaternions.empty()) return;
     const Vec3& axis = p.axis.value();
     const Angle& angle = p.angle.value();
     const Vec3 unit = normalized(axis);
@@ -273,6 +302,13 @@ void rotate_mistakes(Collector& c, const Problem& p) {
     c.add("rotation.sin_cos_swapped", [&] { return rotate_by(half_angle_quaternion(sin_of(half), cos_of(half), unit)); });
     c.add("rotation.degrees_as_radians",
           [&] { return rotate_by(half_angle_quaternion(cos_as_radians(half), sin_as_radians(half), unit)); });
+}
+
+void exp_mistakes(Collector& c, const Problem& p) {
+    rotation_mistakes(c, p);
+    // e^((θ/2)v̂) read as [cos(θ/2), v̂]: the sine of the half angle left out of the vector part.
+    const Angle half = p.angle.value().half();
+    c.add("exp.no_sin", [&] { return values_of(Quaternion::from_parts(cos_of(half), normalized(p.axis.value()))); });
 }
 
 void matrix_mistakes(Collector& c, const Problem& p) {

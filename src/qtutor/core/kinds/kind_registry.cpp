@@ -30,7 +30,7 @@ constexpr std::array<KindBehaviour, kind_count> behaviours{{
     {Kind::Product, product_solution, product_answer, product_mistakes, product_candidate},
     {Kind::Rotation, rotation_solution, rotation_answer, rotation_mistakes, rotation_candidate},
     {Kind::Angle, angle_solution, angle_answer, angle_mistakes, angle_candidate},
-    {Kind::Exp, exp_solution, rotation_answer, rotation_mistakes, rotation_candidate},
+    {Kind::Exp, exp_solution, rotation_answer, exp_mistakes, rotation_candidate},
     {Kind::Vector, vector_solution, vector_answer, vector_mistakes, vector_candidate},
     {Kind::Rotate, rotate_solution, rotate_answer, rotate_mistakes, rotate_candidate},
     {Kind::Matrix, matrix_solution, matrix_answer, matrix_mistakes, matrix_candidate},
