@@ -10,6 +10,9 @@
 #include <tuple>
 #include <vector>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
@@ -484,4 +487,44 @@ TEST(SheetCommand, EveryWorksheetSaysHowToAnswer) {
             EXPECT_NE(collapse_space(text.out).find(policy), std::string::npos) << text.out.substr(0, 600);
         }
     }
+}
+
+// Issue 19: a run killed while pdflatex worked (SIGKILL) leaves its private folder in the
+// temporary folder; the next PDF run removes it, in one line, and leaves alone the folders
+// of runs still alive and anything not named like ours.
+TEST(SheetCommand, APdfFolderAKilledRunLeftIsRemovedByTheNextRun) {
+    QTUTOR_REQUIRE_TOOL(have_program("pdflatex"), "pdflatex");
+    const fs::path tmp = qtutor::testing::scratch_folder("sheet-stale-pdf") / "tmp";
+    fs::create_directories(tmp);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) ::_exit(0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child); // now no process has this id
+    const fs::path stale = tmp / ("qtutor-pdf-" + std::to_string(child) + "-AbCdEf");
+    const fs::path alive = tmp / ("qtutor-pdf-" + std::to_string(::getpid()) + "-GhIjKl");
+    const fs::path other = tmp / "qtutor-pdf-notes";
+    for (const fs::path& folder : {stale, alive, other}) fs::create_directories(folder);
+    std::ofstream(stale / "texput.log") << "what the killed run wrote\n";
+    const fs::path out = fresh_folder("stale-pdf-out");
+    const auto r = sheet({"--sections", "norm", "--count", "1", "--formats", "pdf", "--out", out.string()},
+                         {"PATH=" + std::string(std::getenv("PATH")), "TMPDIR=" + tmp.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_FALSE(fs::exists(stale));
+    EXPECT_EQ(r.err, "qtutor: note: removed " + stale.string() + ", which a killed run of pdflatex left\n");
+    EXPECT_TRUE(fs::exists(alive));
+    EXPECT_TRUE(fs::exists(other));
+    EXPECT_TRUE(fs::exists(out / "worksheet.pdf"));
+    // The run's own folders are gone too: only the two that are not stale are left.
+    std::set<std::string> left;
+    for (const auto& e : fs::directory_iterator(tmp)) left.insert(e.path().filename().string());
+    EXPECT_EQ(left, (std::set<std::string>{alive.filename().string(), other.filename().string()}));
+    // No temporary folder at all: one line, exit status 2, nothing written.
+    const fs::path none = fresh_folder("no-tmp-out");
+    const auto missing = sheet({"--sections", "norm", "--count", "1", "--formats", "pdf", "--out", none.string()},
+                               {"PATH=" + std::string(std::getenv("PATH")), "TMPDIR=" + (tmp / "missing").string()});
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_TRUE(missing.err.starts_with("qtutor: error: no temporary folder for pdflatex (TMPDIR): ")) << missing.err;
+    EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+    EXPECT_FALSE(fs::exists(none));
 }

@@ -13,6 +13,7 @@
 #include <csignal>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <poll.h>
 #include <sys/syscall.h>
 #include <spawn.h>
@@ -38,11 +39,18 @@ std::string_view trimmed_error(std::string_view line) {
     return line;
 }
 
+// The folders are named after the process, so that a later run can tell the folders
+// of a killed run (whose process is gone) from those of a run still at work.
+constexpr std::string_view folder_prefix = "qtutor-pdf-";
+
 // A folder of our own under the system's temporary folder, removed on scope exit.
 class TemporaryFolder {
 public:
     TemporaryFolder() {
-        std::string pattern = (fs::temp_directory_path() / "qtutor-pdf-XXXXXX").string();
+        std::error_code ec;
+        const fs::path temp = fs::temp_directory_path(ec);
+        if (ec) throw Error(fmt::format("no temporary folder for pdflatex (TMPDIR): {}", ec.message()));
+        std::string pattern = (temp / fmt::format("{}{}-XXXXXX", folder_prefix, static_cast<long>(::getpid()))).string();
         if (::mkdtemp(pattern.data()) == nullptr) throw Error("cannot create a temporary folder for pdflatex");
         m_path = pattern;
     }
@@ -92,6 +100,29 @@ bool wait_until(pid_t pid, std::chrono::steady_clock::time_point deadline, int& 
 }
 
 } // namespace
+
+std::vector<fs::path> remove_stale_pdf_folders() {
+    std::vector<fs::path> removed;
+    std::error_code ec;
+    const fs::path temp = fs::temp_directory_path(ec);
+    if (ec) return removed;
+    for (fs::directory_iterator it(temp, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (!name.starts_with(folder_prefix)) continue;
+        // qtutor-pdf-PID-XXXXXX: a folder of ours, of a process that no longer exists.
+        const std::string rest = name.substr(folder_prefix.size());
+        const std::size_t dash = rest.find('-');
+        if (dash == 0 || dash == std::string::npos || rest.find_first_not_of("0123456789") != dash) continue;
+        const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+        struct stat st {};
+        if (::lstat(it->path().c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::getuid()) continue;
+        if (pid <= 0 || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+        std::error_code remove_error;
+        fs::remove_all(it->path(), remove_error);
+        if (!remove_error) removed.push_back(it->path());
+    }
+    return removed;
+}
 
 std::optional<fs::path> find_pdflatex() {
     const char* path = std::getenv("PATH");

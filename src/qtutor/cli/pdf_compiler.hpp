@@ -27,6 +27,11 @@ struct PdfLimits {
 std::string compile_pdf(const std::filesystem::path& pdflatex, std::string_view latex, std::string_view file,
                         const PdfLimits& limits = {});
 
+// Removes the private folders (qtutor-pdf-PID-*) that runs killed while pdflatex
+// worked (SIGKILL, a power cut) left in the temporary folder: those whose process is
+// gone and that belong to this user. Returns their paths, for one line each.
+std::vector<std::filesystem::path> remove_stale_pdf_folders();
+
 // The PDFs in order as one PDF, each padded with a blank page to an even page
 // count (duplex printing), by pdflatex with LaTeX's pdfpages: the pages are
 // copied, not typeset again. Throws like compile_pdf.

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <optional>
 
@@ -132,6 +133,9 @@ int run_sheet(const SheetOptions& options) {
         if (!pdflatex) {
             throw Error("pdf needs pdflatex, which is not installed (scripts/install-deps --pdf installs TeX Live), "
                         "or leave pdf out of --formats");
+        }
+        for (const fs::path& stale : remove_stale_pdf_folders()) {
+            std::cerr << fmt::format("qtutor: note: removed {}, which a killed run of pdflatex left\n", stale.string());
         }
         job.compile_pdf = [program = *pdflatex, &options](std::string_view latex, std::string_view file) {
             // A failed run's log is kept where the PDF would have gone; nothing else is written.
