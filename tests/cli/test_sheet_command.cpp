@@ -528,3 +528,19 @@ TEST(SheetCommand, APdfFolderAKilledRunLeftIsRemovedByTheNextRun) {
     EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
     EXPECT_FALSE(fs::exists(none));
 }
+
+// Issue 19: the header's texts are printed on every sheet; bytes that are not UTF-8 are
+// refused in one line, with nothing written, not printed as U+FFFD.
+TEST(SheetCommand, AHeaderThatIsNotUtf8IsOneLineAndNothingIsWritten) {
+    for (const char* option : {"--title", "--school", "--course", "--date"}) {
+        const fs::path out = fresh_folder(std::string("not-utf8") + option);
+        const auto r = sheet({"--sections", "norm", "--count", "1", "--formats", "md", "--out", out.string(), option,
+                              "Caf\xE9 \xFF"});
+        EXPECT_EQ(r.status, 2) << option;
+        EXPECT_EQ(r.err, std::string("qtutor: error: ") + option + " is not valid UTF-8: write it in UTF-8\n");
+        EXPECT_FALSE(fs::exists(out)) << option;
+    }
+    const fs::path out = fresh_folder("utf8-title");
+    ASSERT_EQ(sheet({"--sections", "norm", "--count", "1", "--formats", "md", "--out", out.string(), "--title", "Café ☕ 李娜"}).status, 0);
+    EXPECT_NE(read_file(out / "worksheet.md").find("# Café ☕ 李娜\n"), std::string::npos);
+}

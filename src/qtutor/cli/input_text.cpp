@@ -71,4 +71,8 @@ void check_length(std::string_view text, std::size_t max, const std::string& wha
     if (text.size() > max) throw Error(fmt::format("{} is longer than {} bytes", what, max));
 }
 
+void check_utf8(std::string_view text, const std::string& what) {
+    if (!is_valid_utf8(text)) throw Error(fmt::format("{} is not valid UTF-8: write it in UTF-8", what));
+}
+
 } // namespace qtutor::cli

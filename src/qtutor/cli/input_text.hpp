@@ -37,4 +37,8 @@ void field_to_utf8(std::string& text, Encoding encoding, const std::string& file
 // Throws qtutor::Error "WHAT is longer than MAX bytes" when text is.
 void check_length(std::string_view text, std::size_t max, const std::string& what);
 
+// Throws qtutor::Error "WHAT is not valid UTF-8" when text is not (an option typed
+// in a Latin-1 terminal); rosters and answers files have --encoding instead.
+void check_utf8(std::string_view text, const std::string& what);
+
 } // namespace qtutor::cli

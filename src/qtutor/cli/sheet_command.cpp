@@ -120,6 +120,8 @@ int run_sheet(const SheetOptions& options) {
     for (const auto& [option, text] : {std::pair{"--title", &options.title}, std::pair{"--school", &options.school},
                                        std::pair{"--course", &options.course}, std::pair{"--date", &options.date}}) {
         check_length(*text, max_name_length, option);
+        // Printed on every sheet: bytes that are no text would come out as U+FFFD.
+        check_utf8(*text, option);
     }
     SheetJobOptions job;
     job.formats = parse_sheet_formats(options.formats);
