@@ -175,5 +175,12 @@ add_test(NAME schema_validators COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/schema
                                         "${PROJECT_SOURCE_DIR}/examples/roster.csv")
 set_tests_properties(schema_validators PROPERTIES FIXTURES_REQUIRED schema_tools SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# The Markdown worksheets, answer keys and class keys of every section and level
+# through other tools: pandoc to HTML and cmark-gfm on every file, the KaTeX the
+# HTML pages embed on every math span, pandoc to PDF (pdflatex) on one sample.
+add_test(NAME markdown_tools COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/markdown/markdown_tools.sh" "$<TARGET_FILE:qtutor>"
+                                     "${QTUTOR_KATEX_JS}")
+set_tests_properties(markdown_tools PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # The WebAssembly module against the native program (tests/wasm/CMakeLists.txt).
 add_subdirectory(wasm)

@@ -21,6 +21,7 @@
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/render/sheet/sheet_job.hpp"
+#include "qtutor/render/text/markdown_text.hpp"
 #include "support/required_tool.hpp"
 #include "support/run_process.hpp"
 #include "support/scratch_folder.hpp"
@@ -287,7 +288,7 @@ TEST(SheetCommand, ClassPdfsPadEachStudentToAnEvenPageCountAndTheClassKeyHasEver
     // Not an exam: the worksheets print the sections' rules.
     EXPECT_NE(page_texts(out / "worksheets.pdf")[0].find("are different quantities"), std::string::npos);
 
-    // The class key: every student and item, the answer as answer.text of the JSON key.
+    // The class key: every student and item, the answer as answer.latex of the JSON key.
     const std::string md = read_file(out / "class-key.md");
     const std::string pdf_text = without_spaces(run_process("/usr/bin/pdftotext", {(out / "class-key.pdf").string(), "-"}).out);
     std::size_t md_at = 0;
@@ -295,7 +296,9 @@ TEST(SheetCommand, ClassPdfsPadEachStudentToAnEvenPageCountAndTheClassKeyHasEver
     for (const auto& variant : variants) {
         const std::string id = variant.at("student").at("id");
         const std::string name = variant.at("student").at("name");
-        md_at = md.find("## " + id + " " + name + "\n", md_at);
+        std::string md_name; // Markdown escapes ' (pandoc would curl it)
+        for (const char c : name) md_name += c == '\'' ? std::string("\\'") : std::string(1, c);
+        md_at = md.find("## " + id + " " + md_name + "\n", md_at);
         ASSERT_NE(md_at, std::string::npos) << id << "\n" << md;
         pdf_at = pdf_text.find(without_spaces(id + name), pdf_at);
         ASSERT_NE(pdf_at, std::string::npos) << id << "\n" << pdf_text;
@@ -304,7 +307,8 @@ TEST(SheetCommand, ClassPdfsPadEachStudentToAnEvenPageCountAndTheClassKeyHasEver
             const std::string item_id = item.at("id");
             const std::string answer = item.at("answer").at("text");
             const std::string line = "| " + std::to_string(++number) + " | " + item_id + " | " +
-                                     std::to_string(item.at("points").get<int>()) + " | `" + answer + "` |\n";
+                                     std::to_string(item.at("points").get<int>()) + " | " +
+                                     qtutor::markdown_math(item.at("answer").at("latex").get<std::string>()) + " |\n";
             md_at = md.find(line, md_at);
             EXPECT_NE(md_at, std::string::npos) << line;
             pdf_at = pdf_text.find(std::to_string(number) + item_id + std::to_string(item.at("points").get<int>()), pdf_at);

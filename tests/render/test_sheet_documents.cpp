@@ -16,6 +16,7 @@
 #include "qtutor/render/solution/prompt_renderer.hpp"
 #include "qtutor/render/sheet/sheet_documents.hpp"
 #include "qtutor/render/sheet/template_set.hpp"
+#include "qtutor/render/text/markdown_text.hpp"
 #include "render/sheet_fixtures.hpp"
 #include "support/latex_compile.hpp"
 #include "support/required_tool.hpp"
@@ -193,7 +194,8 @@ TEST(SheetDocuments, HostileTextIsEscapedForMarkdown) {
     const TemplateSet templates = TemplateSet::built_in();
     const SheetVariant variant = hostile_variant();
     const std::string md = render_worksheet(hostile_header(), variant, DocumentFormat::Markdown, templates);
-    const std::string escaped = "O'Brien \\& Co. \\\\input{x} \\$50 \\#1 50% \\~\\_^{}";
+    // ' and ^ too: pandoc would make a curly quote and a superscript of them.
+    const std::string escaped = "O\\'Brien \\& Co. \\\\input{x} \\$50 \\#1 50% \\~\\_\\^{}";
     EXPECT_TRUE(md.starts_with("# " + escaped + "\n\n" + escaped + " \u2014 Math 101")) << md.substr(0, 300);
     EXPECT_NE(md.find("Name: " + escaped + "\\\nStudent ID: \\#1\\_\\~x\\\n"), std::string::npos) << md.substr(0, 400);
     EXPECT_EQ(md.find(hostile_name), std::string::npos);
@@ -261,8 +263,10 @@ TEST(SheetDocuments, ClassKeyHasEveryStudentAndAnAnswerLinePerExercise) {
             const SolvedExercise& item = variants[i].items[n];
             const Expr answer = answer_expression(item.solution.answer);
             // Number, id, points and the final answer, as the answer keys write it (no steps).
-            const std::string md_line = fmt::format("| {} | {} | {} | `{}` |\n", n + 1, item.exercise.id, item.points,
-                                                    print(answer, Syntax::Unicode));
+            PrintOptions markdown;
+            markdown.latex_breaks = false;
+            const std::string md_line = fmt::format("| {} | {} | {} | {} |\n", n + 1, item.exercise.id, item.points,
+                                                    markdown_math(print(answer, Syntax::Latex, markdown)));
             md_at = md.find(md_line, md_at);
             EXPECT_NE(md_at, std::string::npos) << md_line << md;
             const std::string tex_id = std::regex_replace(item.exercise.id, std::regex("-"), "-{}"); // no en dash

@@ -11,6 +11,7 @@
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/catalog/phrase_catalog.hpp"
 #include "qtutor/render/solution/solution_renderer.hpp"
+#include "qtutor/render/text/markdown_text.hpp"
 #include "render/solution_fixtures.hpp"
 #include "support/required_tool.hpp"
 
@@ -134,12 +135,12 @@ TEST(RenderMarkdown, NumberedListWithDollarMathAndNestedSubsteps) {
               "**Given:** $q_{1} = [2, 1, 0, 1], q_{2} = [3, 1, 2, 1]$\n"
               "\n"
               "1. Substitute the parts into the formula\\\n"
-              "   $q_{1}q_{2} = [(2)(3) - \\vec{v}_{1} \\bullet \\vec{v}_{2}, 2\\vec{v}_{2} + 3\\vec{v}_{1} + \\vec{v}_{1} \\times "
-              "\\vec{v}_{2}]$\n"
+              "   $q_{1}q_{2} = [(2)(3) - \\vec{v}_ {1} \\bullet \\vec{v}_ {2}, 2\\vec{v}_ {2} + 3\\vec{v}_ {1} + \\vec{v}_ {1} "
+              "\\times \\vec{v}_ {2}]$\n"
               "   1. Dot product of the vector parts\\\n"
-              "      $\\vec{v}_{1} \\bullet \\vec{v}_{2} = 2$\n"
+              "      $\\vec{v}_ {1} \\bullet \\vec{v}_ {2} = 2$\n"
               "   2. Cross product of the vector parts\\\n"
-              "      $\\vec{v}_{1} \\times \\vec{v}_{2} = (-2, 0, 2)$\n"
+              "      $\\vec{v}_ {1} \\times \\vec{v}_ {2} = (-2, 0, 2)$\n"
               "2. Put the pieces together\\\n"
               "   $q_{1}q_{2} = [4, 3, 4, 7]$\n"
               "\n"
@@ -150,8 +151,36 @@ TEST(RenderMarkdown, NotesAndEscapedPhrases) {
     Solution s = norm_solution();
     s.steps[0].phrase = "t.special";
     const std::string md = render_markdown(s, {}, fixture_source());
-    EXPECT_NE(md.find("1. Use \\*stars\\*, 50% \\& \\$5 with q₁ • q₂\\\n"), std::string::npos) << md;
+    // The phrase's Unicode math as one $…$ span; the words escaped.
+    EXPECT_NE(md.find("1. Use \\*stars\\*, 50% \\& \\$5 with $q_{1} \\bullet q_{2}$\\\n"), std::string::npos) << md;
     EXPECT_NE(md.find("\n**Note:** The length is the root of the norm\\\n$L(q) = \\sqrt{N(q)} = \\sqrt{14}$\n"), std::string::npos) << md;
+}
+
+// What CommonMark would read as syntax is spelled so that it is not, in LaTeX
+// that typesets the same (tests/markdown runs pandoc, cmark-gfm and KaTeX on it).
+TEST(MarkdownMath, SpellsWhatCommonMarkWouldTakeAsSyntaxInLatexThatTypesetsTheSame) {
+    EXPECT_EQ(markdown_math("\\begin{bmatrix} 1 & 0 \\\\ 0 & 1 \\end{bmatrix}"),
+              "$\\begin{bmatrix} 1 & 0 \\cr 0 & 1 \\end{bmatrix}$");
+    EXPECT_EQ(markdown_math("R = \\begin{bmatrix} \\frac{1}{2} \\\\[1ex] 3 \\end{bmatrix}"),
+              "$\\def\\arraystretch{1.5}R = \\begin{bmatrix} \\frac{1}{2} \\cr 3 \\end{bmatrix}$");
+    EXPECT_EQ(markdown_math("\\hat{v} = \\frac{\\vec{v}}{\\|\\vec{v}\\|}"), "$\\hat{v} = \\frac{\\vec{v}}{\\Vert\\vec{v}\\Vert}$");
+    EXPECT_EQ(markdown_math("2\\cos^{-1}(|q_{1} \\bullet q_{2}|)"), "$2\\cos^{-1}(\\vert q_{1} \\bullet q_{2}\\vert)$");
+    EXPECT_EQ(markdown_math("q\\,[0, \\vec{v}]\\,\\tilde{q}\\;x\\!y"),
+              "$q\\thinspace[0, \\vec{v}]\\thinspace\\tilde{q}\\thickspace x\\negthinspace y$");
+    EXPECT_EQ(markdown_math("\\{a\\}"), "$\\lbrace a\\rbrace$");
+    // An _ after } could open emphasis with a later one; after a letter it cannot.
+    EXPECT_EQ(markdown_math("\\vec{v}_{1} + q_{2} + x_1"), "$\\vec{v}_ {1} + q_{2} + x_1$");
+    EXPECT_EQ(markdown_math("a<b, c &d, [1, 2](3)"), "$a< b, c & d, [1, 2] (3)$");
+    EXPECT_EQ(markdown_math(" N(q) = \\allowbreak 36 "), "$N(q) = 36$");
+}
+
+TEST(MarkdownText, SetsTheUnicodeMathOfPhrasesAsDollarMath) {
+    EXPECT_EQ(markdown_text("A rotation by θ about the axis v⃗"), "A rotation by $\\theta$ about the axis $\\vec{v}$");
+    EXPECT_EQ(markdown_text("q₁ • q₂ and q⁻¹ = q̃/N(q)"), "$q_{1} \\bullet q_{2}$ and $q^{-1}$ = $\\tilde{q}$/N(q)");
+    // pandoc ends no $…$ before a digit: the digit goes inside.
+    EXPECT_EQ(markdown_text("√2 [x] *a* −1"), "$\\surd2$ \\[x\\] \\*a\\* $-1$");
+    // User text keeps its characters; only Markdown's are escaped.
+    EXPECT_EQ(markdown_inline_text("θ q₁ *x* 2^3"), "θ q₁ \\*x\\* 2\\^3");
 }
 
 TEST(RenderLatex, FragmentIsAnEnumerateWithInlineMath) {

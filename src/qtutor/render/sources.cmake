@@ -7,6 +7,7 @@
 set(QTUTOR_RENDER_WEB_SOURCES
   text/html_text.cpp
   text/latex_text.cpp
+  text/markdown_text.cpp
   text/text_width.cpp
   print/answer_display.cpp
   print/expr_printer.cpp

@@ -11,6 +11,7 @@
 #include "qtutor/core/math/quaternion.hpp"
 #include "qtutor/core/math/rotation.hpp"
 #include "qtutor/render/print/expr_printer.hpp"
+#include "qtutor/render/text/markdown_text.hpp"
 
 namespace qtutor {
 
@@ -439,11 +440,11 @@ PictureCaption caption_of(const std::vector<Spelled>& pieces) {
         if (i % 2 == 0) {
             c.text += p.text;
             c.latex += p.latex;
-            c.markdown += p.text;
+            c.markdown += markdown_text(p.text);
         } else if (!p.latex.empty()) {
             c.text += p.text;
             c.latex += "$" + p.latex + "$";
-            c.markdown += "$" + p.latex + "$";
+            c.markdown += markdown_math(p.latex);
         }
     }
     return c;

@@ -5,7 +5,7 @@
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/render/text/file_name.hpp"
 #include "qtutor/render/text/html_text.hpp"
-#include "qtutor/render/solution/markdown_renderer.hpp"
+#include "qtutor/render/text/markdown_text.hpp"
 #include "qtutor/render/picture/rotation_picture.hpp"
 #include "qtutor/render/picture/svg_picture.hpp"
 #include "qtutor/render/picture/tikz_picture.hpp"

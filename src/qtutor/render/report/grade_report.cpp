@@ -10,7 +10,7 @@
 
 #include "qtutor/render/report/check_report.hpp"
 #include "qtutor/render/text/csv_text.hpp"
-#include "qtutor/render/solution/markdown_renderer.hpp"
+#include "qtutor/render/text/markdown_text.hpp"
 #include "qtutor/catalog/mistake_catalog.hpp"
 
 namespace qtutor {

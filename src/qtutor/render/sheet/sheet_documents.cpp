@@ -20,6 +20,7 @@
 #include "qtutor/render/solution/latex_renderer.hpp"
 #include "qtutor/render/text/latex_text.hpp"
 #include "qtutor/render/solution/markdown_renderer.hpp"
+#include "qtutor/render/text/markdown_text.hpp"
 #include "qtutor/render/solution/prompt_renderer.hpp"
 #include "qtutor/render/picture/sheet_pictures.hpp"
 
@@ -75,13 +76,15 @@ std::string latex_user_text(const std::string& raw) {
 }
 
 // User text for Markdown: clean_text, markdown_inline_text, and # (a heading when a
-// template puts the text at the start of a line), and a leading list or
-// heading-underline marker. CommonMark shows a backslash-escaped punctuation
-// character as itself.
+// template puts the text at the start of a line), a leading list or
+// heading-underline marker, and what pandoc's smart punctuation would change
+// (' and " into curly quotes, -- into a dash, ... into an ellipsis). CommonMark
+// and pandoc show a backslash-escaped punctuation character as itself.
 std::string markdown_user_text(const std::string& text) {
     std::string out;
     for (const char c : markdown_inline_text(clean_text(text, "\uFFFD"))) {
-        if (c == '#') out += '\\';
+        const bool repeated = !out.empty() && out.back() == c && (c == '-' || c == '.');
+        if (c == '#' || c == '\'' || c == '"' || repeated) out += '\\';
         out += c;
     }
     if (!out.empty() && (out.front() == '-' || out.front() == '+' || out.front() == '=')) out.insert(0, "\\");
@@ -136,7 +139,7 @@ std::string rule_text(const SectionSpec& section, DocumentFormat format) {
         if (format == DocumentFormat::Html) {
             out += in_math ? html_math_tex(piece) : html_text(piece);
         } else {
-            out += in_math ? "$" + piece + "$" : markdown_inline_text(piece);
+            out += in_math ? markdown_math(piece) : markdown_text(piece);
         }
         if (dollar == std::string::npos) break;
         in_math = !in_math;
@@ -147,9 +150,10 @@ std::string rule_text(const SectionSpec& section, DocumentFormat format) {
 
 std::string math(const Expr& e, DocumentFormat format, const PrintOptions& options) {
     if (format == DocumentFormat::Html) return html_math(e, options);
-    PrintOptions latex = options;
-    if (format == DocumentFormat::Markdown) latex.latex_breaks = false;
-    return "$" + print(e, Syntax::Latex, latex) + "$";
+    if (format == DocumentFormat::Latex) return "$" + print(e, Syntax::Latex, options) + "$";
+    PrintOptions markdown = options;
+    markdown.latex_breaks = false;
+    return markdown_math(print(e, Syntax::Latex, markdown));
 }
 
 json item_data(const SolvedExercise& item, int number, Document document, DocumentFormat format,

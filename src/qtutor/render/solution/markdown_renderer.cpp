@@ -4,6 +4,7 @@
 
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/render/print/answer_display.hpp"
+#include "qtutor/render/text/markdown_text.hpp"
 
 namespace qtutor {
 
@@ -17,7 +18,7 @@ public:
 
     std::string render(const Solution& solution) {
         const KindInfo& info = kind_info(solution.problem.kind);
-        m_out = fmt::format("## {} (section {})\n\n", markdown_inline_text(solution_title(solution, m_phrases)), info.section);
+        m_out = fmt::format("## {} (section {})\n\n", markdown_text(solution_title(solution, m_phrases)), info.section);
         if (solution.given) m_out += "**Given:** " + math(solution.given) + "\n\n";
         body(solution);
         return m_out;
@@ -41,7 +42,7 @@ private:
         }
     }
 
-    std::string math(const Expr& e) const { return "$" + print(e, Syntax::Latex, m_options) + "$"; }
+    std::string math(const Expr& e) const { return markdown_math(print(e, Syntax::Latex, m_options)); }
 
     // A list item (or a paragraph for a note): the phrase, a hard line break
     // (backslash), the math on the item's content column, then nested items
@@ -49,7 +50,7 @@ private:
     void step(const Step& s, const std::string& marker, std::size_t indent, bool list_item) {
         const std::string pad(indent, ' ');
         const std::size_t column = list_item ? indent + marker.size() + 1 : 0;
-        const std::string text = markdown_inline_text(step_phrase(m_phrases, s.phrase));
+        const std::string text = markdown_text(step_phrase(m_phrases, s.phrase));
         m_out += pad + marker + " ";
         if (!text.empty() && s.math) {
             m_out += text + "\\\n" + std::string(column, ' ') + math(s.math) + "\n";
@@ -65,29 +66,6 @@ private:
 };
 
 } // namespace
-
-std::string markdown_inline_text(std::string_view text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-        case '\\':
-        case '`':
-        case '*':
-        case '_':
-        case '[':
-        case ']':
-        case '<':
-        case '>':
-        case '$':
-        case '|':
-        case '&':
-        case '~': out += '\\'; break;
-        default: break;
-        }
-        out += c == '\n' ? ' ' : c;
-    }
-    return out;
-}
 
 std::string render_markdown(const Solution& solution, const PrintOptions& options, const PhraseSource& phrases) {
     return MarkdownRenderer(options, phrases).render(solution);

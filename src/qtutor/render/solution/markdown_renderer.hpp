@@ -1,7 +1,6 @@
 #pragma once
 
 #include <string>
-#include <string_view>
 
 #include "qtutor/core/model/solution.hpp"
 #include "qtutor/render/print/expr_printer.hpp"
@@ -10,9 +9,9 @@
 namespace qtutor {
 
 // A worked solution as GitHub-style Markdown: a "##" title, the given data,
-// the steps as a numbered list with LaTeX math in $…$ (substeps as nested
-// lists), "**Answer:**" and the notes. \allowbreak is left out (MathJax 3 does
-// not know it). Throws std::logic_error for a phrase key the source does not know.
+// the steps as a numbered list with LaTeX math in $…$ (markdown_math; substeps as
+// nested lists), "**Answer:**" and the notes. \allowbreak is left out (MathJax 3
+// does not know it). Throws std::logic_error for a phrase key the source does not know.
 std::string render_markdown(const Solution& solution, const PrintOptions& options = {},
                             const PhraseSource& phrases = catalog_phrase);
 
@@ -21,9 +20,5 @@ std::string render_markdown(const Solution& solution, const PrintOptions& option
 // Throws like render_markdown.
 std::string render_markdown_fragment(const Solution& solution, const PrintOptions& options = {},
                                      const PhraseSource& phrases = catalog_phrase);
-
-// Text with the characters that would start Markdown inline syntax or an
-// HTML entity (\ ` * _ [ ] < > $ | & ~) escaped; newlines become spaces.
-std::string markdown_inline_text(std::string_view text);
 
 } // namespace qtutor

@@ -8,7 +8,7 @@
 #include "qtutor/render/solution/html_renderer.hpp"
 #include "qtutor/render/text/html_text.hpp"
 #include "qtutor/render/text/latex_text.hpp"
-#include "qtutor/render/solution/markdown_renderer.hpp"
+#include "qtutor/render/text/markdown_text.hpp"
 
 namespace qtutor {
 
@@ -38,7 +38,7 @@ std::string math(const Expr& e, PromptSyntax syntax, const PrintOptions& options
     case PromptSyntax::Markdown: {
         PrintOptions markdown = options;
         markdown.latex_breaks = false; // MathJax 3 does not know \allowbreak
-        return "$" + print(e, Syntax::Latex, markdown) + "$";
+        return markdown_math(print(e, Syntax::Latex, markdown));
     }
     case PromptSyntax::Latex: return "$" + print(e, Syntax::Latex, options) + "$";
     case PromptSyntax::Html: return html_math(e, options);
@@ -49,7 +49,7 @@ std::string math(const Expr& e, PromptSyntax syntax, const PrintOptions& options
 std::string words(std::string_view text, PromptSyntax syntax) {
     switch (syntax) {
     case PromptSyntax::Unicode: return std::string(text);
-    case PromptSyntax::Markdown: return markdown_inline_text(text);
+    case PromptSyntax::Markdown: return markdown_text(text);
     case PromptSyntax::Latex: return latex_text(text);
     case PromptSyntax::Html: return html_text(text);
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "qtutor/core/base/utf8.hpp"
 
@@ -85,13 +86,18 @@ std::string_view text_special(char c) {
 
 } // namespace
 
-std::string latex_text(std::string_view text) {
-    std::string out;
-    std::string math; // pending inline math, so that neighbours share one $…$
+std::vector<TextRun> text_and_math(std::string_view text) {
+    std::vector<TextRun> runs;
+    std::string words;
+    std::string math; // pending inline math, so that neighbours share one run
     const auto flush = [&] {
         while (!math.empty() && math.back() == ' ') math.pop_back();
-        if (!math.empty()) out += "$" + math + "$";
+        if (!math.empty()) runs.push_back({true, math});
         math.clear();
+    };
+    const auto flush_words = [&] {
+        if (!words.empty()) runs.push_back({false, words});
+        words.clear();
     };
     std::size_t i = 0;
     while (i < text.size()) {
@@ -110,6 +116,7 @@ std::string latex_text(std::string_view text) {
                     base = latex_text(text.substr(start, after - start));
                     if (base.size() > 2 && base.front() == '$' && base.back() == '$') base = base.substr(1, base.size() - 2);
                 }
+                flush_words();
                 math += std::string(command) + "{" + base + "}";
                 i = probe;
                 continue;
@@ -124,6 +131,7 @@ std::string latex_text(std::string_view text) {
                 digits += more;
                 i = probe;
             }
+            flush_words();
             math += "^{" + digits + "}";
             continue;
         }
@@ -136,29 +144,42 @@ std::string latex_text(std::string_view text) {
                 digits += more;
                 i = probe;
             }
+            flush_words();
             math += "_{" + digits + "}";
             continue;
         }
         const auto* it = std::find_if(math_chars.begin(), math_chars.end(), [cp](const MathChar& m) { return m.code == cp; });
         if (it != math_chars.end()) {
             // A command followed by a letter needs a separating space inside math.
+            flush_words();
             math += it->latex;
             if (it->latex.back() >= 'a' && it->latex.back() <= 'z' && it->latex.front() == '\\') math += ' ';
             continue;
         }
         flush();
-        if (cp < 0x80) {
-            const std::string_view special = text_special(static_cast<char>(cp));
+        words.append(text.substr(start, i - start));
+    }
+    flush();
+    flush_words();
+    return runs;
+}
+
+std::string latex_text(std::string_view text) {
+    std::string out;
+    for (const TextRun& run : text_and_math(text)) {
+        if (run.math) {
+            out += "$" + run.text + "$";
+            continue;
+        }
+        for (const char c : run.text) {
+            const std::string_view special = text_special(c);
             if (!special.empty()) {
                 out += special;
             } else {
-                out += static_cast<char>(cp);
+                out += c;
             }
-        } else {
-            out.append(text.substr(start, i - start));
         }
     }
-    flush();
     return out;
 }
 
