@@ -548,3 +548,34 @@ TEST(SheetCommand, AHeaderThatIsNotUtf8IsOneLineAndNothingIsWritten) {
     ASSERT_EQ(sheet({"--sections", "norm", "--count", "1", "--formats", "md", "--out", out.string(), "--title", "Café ☕ 李娜"}).status, 0);
     EXPECT_NE(read_file(out / "worksheet.md").find("# Café ☕ 李娜\n"), std::string::npos);
 }
+
+// Issue 17: no section heading at the foot of a page without its first exercise: on
+// every page of worksheets of every section and level, each heading is followed on that
+// page by an exercise (pdftotext's page text; titles as content/sections.json has them).
+TEST(SheetCommand, EveryHeadingIsOnThePageOfItsFirstExercise) {
+    QTUTOR_REQUIRE_TOOL(have_program("pdflatex") && have_program("pdftotext"), "pdflatex and pdftotext");
+    const auto& sections = qtutor::generator_spec().sections;
+    int headings = 0;
+    for (const char* level : {"easy", "medium", "hard"}) {
+        for (const char* count : {"1", "2", "3"}) {
+            const fs::path out = fresh_folder(std::string("headings-") + level + count);
+            const auto r = sheet({"--sections", "all", "--count", count, "--difficulty", level, "--seed", "3",
+                                  "--formats", "pdf", "--out", out.string()});
+            ASSERT_EQ(r.status, 0) << r.err;
+            for (const char* document : {"worksheet.pdf", "answer-key.pdf"}) {
+            const std::vector<std::string> pages = page_texts(out / document);
+            for (std::size_t page = 0; page < pages.size(); ++page) {
+                for (const auto& section : sections) {
+                    const std::size_t at = pages[page].find(section.chapter + " " + section.title + "\n");
+                    if (at == std::string::npos) continue;
+                    ++headings;
+                    EXPECT_NE(pages[page].find("Exercise", at), std::string::npos)
+                        << document << ", " << level << " count " << count << ": " << section.chapter
+                        << " at the foot of page " << page + 1;
+                }
+            }
+            }
+        }
+    }
+    EXPECT_EQ(headings, 2 * 9 * static_cast<int>(sections.size()));
+}
