@@ -132,8 +132,9 @@ TEST(HtmlPrompt, WordsEscapedAndOperandsAsMathElements) {
     const Exercise& exercise = variant.items.front().exercise;
     const std::string html = render_prompt(exercise, PromptSyntax::Html);
     EXPECT_EQ(html.find('$'), std::string::npos) << html;
-    EXPECT_NE(html.find("<span class=\"math\">" + html_text(print(prompt_operand(exercise.problem, "q1"), Syntax::Latex)) +
-                        "</span>"),
+    // "q1 = {q1}": the name and its value are one formula.
+    EXPECT_NE(html.find("<span class=\"math\">q_{1} = " +
+                        html_text(print(prompt_operand(exercise.problem, "q1"), Syntax::Latex)) + "</span>"),
               std::string::npos)
         << html;
 }

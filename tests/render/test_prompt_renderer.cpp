@@ -1,3 +1,4 @@
+#include <cctype>
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -63,8 +64,9 @@ std::vector<PromptCase> all_prompt_cases() {
 TEST(PromptRenderer, NormPromptInEachSyntax) {
     const Exercise e = exercise_of(norm_problem(), 0);
     EXPECT_EQ(render_prompt(e, PromptSyntax::Unicode), "Calculate the norm N(q) of the quaternion q = [1, 0, 2, \u22123].");
-    EXPECT_EQ(render_prompt(e, PromptSyntax::Markdown), "Calculate the norm N(q) of the quaternion q = $[1, 0, 2, -3]$.");
-    EXPECT_EQ(render_prompt(e, PromptSyntax::Latex), "Calculate the norm N(q) of the quaternion q = $[1, 0, 2, -3]$.");
+    // "q = [value]" is one formula where formulas are typeset, never broken after "=" in LaTeX.
+    EXPECT_EQ(render_prompt(e, PromptSyntax::Markdown), "Calculate the norm N(q) of the quaternion $q = [1, 0, 2, -3]$.");
+    EXPECT_EQ(render_prompt(e, PromptSyntax::Latex), "Calculate the norm N(q) of the quaternion $q = \\nobreak [1, 0, 2, -3]$.");
 }
 
 TEST(PromptRenderer, AnglesCarryTheDegreeSign) {
@@ -76,7 +78,7 @@ TEST(PromptRenderer, AnglesCarryTheDegreeSign) {
     EXPECT_EQ(render_prompt(e, PromptSyntax::Unicode),
               "Write the quaternion of a rotation of 90\u00B0 about the vector v = (1, 2, 2).");
     EXPECT_EQ(render_prompt(e, PromptSyntax::Latex),
-              "Write the quaternion of a rotation of $90^{\\circ}$ about the vector v = $(1, 2, 2)$.");
+              "Write the quaternion of a rotation of $90^{\\circ}$ about the vector $\\vec{v} = \\nobreak (1, 2, 2)$.");
 }
 
 TEST(PromptRenderer, GivenQuaternionsUseTheChaptersForms) {
@@ -89,7 +91,7 @@ TEST(PromptRenderer, GivenQuaternionsUseTheChaptersForms) {
     EXPECT_EQ(render_prompt(e, PromptSyntax::Unicode),
               "Write the rotation matrix of the quaternion q = [1/\u221A6, 0, 2/\u221A6, \u221A2/2].");
     EXPECT_EQ(render_prompt(e, PromptSyntax::Latex),
-              "Write the rotation matrix of the quaternion q = $[\\frac{1}{\\sqrt{6}}, 0, \\frac{2}{\\sqrt{6}}, "
+              "Write the rotation matrix of the quaternion $q = \\nobreak [\\frac{1}{\\sqrt{6}}, 0, \\frac{2}{\\sqrt{6}}, "
               "\\frac{\\sqrt{2}}{2}]$.");
 }
 
@@ -149,18 +151,31 @@ TEST(PromptRenderer, EveryKindsEveryPromptRendersInAllSyntaxes) {
         // No placeholder is left: the Unicode text has no brace at all, the
         // others no {name} of a placeholder.
         EXPECT_EQ(text.find('{'), std::string::npos) << text;
+        // (\vec{v} is LaTeX, not the placeholder {v}: a tag right after a command's letters is.)
+        const auto has_tag = [](const std::string& s, const std::string& tag) {
+            for (std::size_t at = s.find(tag); at != std::string::npos; at = s.find(tag, at + 1)) {
+                if (at == 0 || std::isalpha(static_cast<unsigned char>(s[at - 1])) == 0) return true;
+            }
+            return false;
+        };
         for (const auto name : placeholder_names()) {
             const std::string tag = "{" + std::string(name) + "}";
-            EXPECT_EQ(md.find(tag), std::string::npos) << md;
-            EXPECT_EQ(latex.find(tag), std::string::npos) << latex;
+            EXPECT_FALSE(has_tag(md, tag)) << md;
+            EXPECT_FALSE(has_tag(latex, tag)) << latex;
         }
-        // Each operand appears as the printers write it.
+        // Each operand appears as the printers write it, at the end of its formula (which
+        // begins with the operand's name where the wording has "q1 = {q1}").
         for (const auto name : prompt_placeholders(wording)) {
             const Expr operand = prompt_operand(exercise.problem, name);
             EXPECT_NE(text.find(print(operand, Syntax::Unicode)), std::string::npos) << name << " in " << text;
-            EXPECT_NE(md.find("$" + print(operand, Syntax::Latex, markdown_options) + "$"), std::string::npos)
-                << name << " in " << md;
-            EXPECT_NE(latex.find("$" + print(operand, Syntax::Latex) + "$"), std::string::npos) << name << " in " << latex;
+            EXPECT_NE(md.find(print(operand, Syntax::Latex, markdown_options) + "$"), std::string::npos) << name << " in " << md;
+            EXPECT_NE(latex.find(print(operand, Syntax::Latex) + "$"), std::string::npos) << name << " in " << latex;
+            const std::string named = wording.find(std::string(name) + " = {" + std::string(name) + "}") != std::string::npos
+                                          ? std::string(name)
+                                          : "";
+            if (!named.empty() && name != "real") {
+                EXPECT_EQ(latex.find(" " + named + " = $"), std::string::npos) << name << " outside its formula in " << latex;
+            }
         }
         // The words around the operands are the wording's own.
         const std::string first_words = wording.substr(0, wording.find('{'));

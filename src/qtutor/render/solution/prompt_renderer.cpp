@@ -1,9 +1,11 @@
 #include "qtutor/render/solution/prompt_renderer.hpp"
 
+#include <optional>
 #include <stdexcept>
 
 #include "qtutor/core/solve/answer.hpp"
 #include "qtutor/core/solve/literals.hpp"
+#include "qtutor/core/solve/names.hpp"
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/render/solution/html_renderer.hpp"
 #include "qtutor/render/text/html_text.hpp"
@@ -56,6 +58,47 @@ std::string words(std::string_view text, PromptSyntax syntax) {
     throw std::logic_error("unknown prompt syntax");
 }
 
+// The chapter's symbol for a name a prompt writes before "= {placeholder}" (q1 → q₁,
+// v → v⃗), or nothing for words that are no such name.
+std::optional<Expr> symbol_named(std::string_view name) {
+    namespace names = solvers::names;
+    if (name == "q") return names::q();
+    if (name == "q1") return names::q("1");
+    if (name == "q2") return names::q("2");
+    if (name == "v") return names::arrow("v");
+    if (name == "a" || name == "b") return names::scalar(std::string(name));
+    return std::nullopt;
+}
+
+// "... q1 = " before a placeholder: the words without "q1 = ", and the symbol q₁. In the
+// typeset syntaxes "q₁ = [value]" is then one formula, set in math as a whole and, in
+// LaTeX, never broken after its "=".
+std::optional<Expr> take_name(std::string_view& words) {
+    constexpr std::string_view equals = " = ";
+    if (!words.ends_with(equals)) return std::nullopt;
+    const std::string_view before = words.substr(0, words.size() - equals.size());
+    const std::size_t space = before.find_last_of(" (");
+    const std::string_view name = space == std::string_view::npos ? before : before.substr(space + 1);
+    std::optional<Expr> symbol = symbol_named(name);
+    if (symbol) words = words.substr(0, words.size() - equals.size() - name.size());
+    return symbol;
+}
+
+std::string named_math(const Expr& name, const Expr& value, PromptSyntax syntax, const PrintOptions& options) {
+    switch (syntax) {
+    case PromptSyntax::Latex:
+        return "$" + print(name, Syntax::Latex, options) + " = \\nobreak " + print(value, Syntax::Latex, options) + "$";
+    case PromptSyntax::Html: {
+        PrintOptions unbroken = options; // no \allowbreak after the "="
+        unbroken.latex_breaks = false;
+        return math(ex::equals({name, value}), syntax, unbroken);
+    }
+    case PromptSyntax::Unicode:
+    case PromptSyntax::Markdown: return math(ex::equals({name, value}), syntax, options);
+    }
+    throw std::logic_error("unknown prompt syntax");
+}
+
 } // namespace
 
 Expr prompt_operand(const Problem& problem, std::string_view placeholder) {
@@ -87,11 +130,16 @@ std::string render_prompt(const Exercise& exercise, PromptSyntax syntax, const P
     // content_catalog has checked that braces pair up and name known placeholders.
     while (pos < wording.size()) {
         const std::size_t open = wording.find('{', pos);
-        out += words(wording.substr(pos, open == std::string_view::npos ? std::string_view::npos : open - pos), syntax);
+        std::string_view text = wording.substr(pos, open == std::string_view::npos ? std::string_view::npos : open - pos);
+        // The terminal's text keeps the words as written (q1 = [..]): it has no formulas.
+        const std::optional<Expr> name =
+            open != std::string_view::npos && syntax != PromptSyntax::Unicode ? take_name(text) : std::nullopt;
+        out += words(text, syntax);
         if (open == std::string_view::npos) break;
         const std::size_t close = wording.find('}', open);
         if (close == std::string_view::npos) throw std::logic_error("prompt: '{' without '}' in \"" + std::string(wording) + "\"");
-        out += math(prompt_operand(exercise.problem, wording.substr(open + 1, close - open - 1)), syntax, options);
+        const Expr operand = prompt_operand(exercise.problem, wording.substr(open + 1, close - open - 1));
+        out += name ? named_math(*name, operand, syntax, options) : math(operand, syntax, options);
         pos = close + 1;
     }
     return out;
