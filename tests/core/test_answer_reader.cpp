@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <random>
@@ -8,7 +10,12 @@
 
 #include <gtest/gtest.h>
 
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/check/answer_checker.hpp"
 #include "qtutor/core/input/answer_reader.hpp"
+#include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/math/trig.hpp"
+#include "qtutor/core/solve/solve.hpp"
 #include "qtutor/core/math/exact.hpp"
 #include "qtutor/core/input/input_lexer.hpp"
 #include "qtutor/core/input/input_parser.hpp"
@@ -352,7 +359,7 @@ TEST(AnswerReaderInvalid, SyntaxErrorsShowWhereAndWhat) {
     EXPECT_TRUE(invalid("[1, 2, 3, 4] [1, 2, 3, 4]", Q, "unexpected text after the answer", 13));
     EXPECT_TRUE(invalid("1/0", AnswerShape::Scalar, "division by zero", 1));
     EXPECT_TRUE(invalid("sqrt(-2)", AnswerShape::Scalar, "sqrt of a negative number", 0));
-    EXPECT_TRUE(invalid("2^3", AnswerShape::Scalar, "powers (^) are not supported", 1));
+    EXPECT_TRUE(invalid("2^x", AnswerShape::Scalar, "expected a number, found 'x'", 2));
     EXPECT_TRUE(invalid("q = [1, 2, 3, x]", Q, "expected a number, found 'x'", 14));
     EXPECT_TRUE(invalid("65.9 km", AnswerShape::Angle, "unexpected text after the answer", 5));
     EXPECT_TRUE(invalid("\u03C0/2\u00B0", AnswerShape::Angle, "an angle written with \u03C0 is in radians, not degrees", 4));
@@ -443,4 +450,199 @@ TEST(ParseTokens, MatrixEnvironmentTokens) {
     EXPECT_EQ(tokens[0].text, "begin");
     EXPECT_EQ(tokens[7].begin, 22U);
     EXPECT_EQ(tokens[7].end, 24U);
+}
+
+// ---- the forms students write beyond plain numbers (issue 15, deliverable 3): functions
+// and powers, decimal commas, MATLAB-style and space-separated lists, the exponential
+// form, the pure quaternion [0, x, y, z] for a vector, and axis words in solve operands ----
+
+namespace {
+
+constexpr AnswerShape kQ = AnswerShape::Quaternion;
+constexpr AnswerShape kV = AnswerShape::Vector;
+constexpr AnswerShape kS = AnswerShape::Scalar;
+constexpr AnswerShape kA = AnswerShape::Angle;
+constexpr AnswerShape kM = AnswerShape::Matrix;
+
+Number approx(double x) { return Number::approximate(x); }
+
+const Number cos15 = Exact::sqrt_of(6, Rational(1, 4)) + Exact::sqrt_of(2, Rational(1, 4)); // (√6 + √2)/4
+const Number sin15 = Exact::sqrt_of(6, Rational(1, 4)) - Exact::sqrt_of(2, Rational(1, 4)); // (√6 − √2)/4
+
+} // namespace
+
+// ---- functions ----
+
+TEST(AnswerForms, CosAndSinAtMultiplesOf15DegreesAreExact) {
+    EXPECT_TRUE(reads("cos(15°)", kS, {cos15}));
+    EXPECT_TRUE(reads("cos(15 deg)", kS, {cos15}));
+    EXPECT_TRUE(reads("cos(15)", kS, {cos15}));        // a bare argument is degrees
+    EXPECT_TRUE(reads("cos 15°", kS, {cos15}));
+    EXPECT_TRUE(reads("cos(pi/12)", kS, {cos15}));     // with π: radians
+    EXPECT_TRUE(reads("\\cos(\\pi/12)", kS, {cos15}));
+    EXPECT_TRUE(reads("sin(15°)", kS, {sin15}));
+    EXPECT_TRUE(reads("sin(45/2°)", kS, {approx(std::sin(22.5 * std::numbers::pi / 180))}));
+    EXPECT_TRUE(reads("tan(60°)", kS, {root(3)}));
+    EXPECT_TRUE(reads("tan(45)", kS, {1}));
+    EXPECT_TRUE(reads("2cos(60°)", kS, {1}));
+    EXPECT_TRUE(reads("sin(30°)·3/√14", kS, {Exact::sqrt_of(14, Rational(3, 28))}));
+    // As the solver computes them.
+    EXPECT_EQ(read("cos(15°)", kS).values[0].value, Number(*exact_cos(Rational(15))));
+    EXPECT_TRUE(reads("\\arccos(1/2)", kA, {60}));
+    EXPECT_TRUE(reads("\\exp(\\pi/4 k)", kQ, {root(2, Rational(1, 2)), 0, 0, root(2, Rational(1, 2))}));
+    std::vector<TokenKind> kinds;
+    for (const auto& t : tokenize("2^2;")) kinds.push_back(t.kind);
+    EXPECT_EQ(kinds, (std::vector<TokenKind>{TokenKind::Number, TokenKind::Power, TokenKind::Number, TokenKind::Semicolon,
+                                             TokenKind::End}));
+}
+
+TEST(AnswerForms, FunctionsAwayFromSpecialAnglesAreDecimals) {
+    EXPECT_TRUE(reads("cos(22.5°)", kS, {approx(std::cos(22.5 * std::numbers::pi / 180))}));
+    EXPECT_TRUE(reads("cos(1.2 rad)", kS, {approx(std::cos(1.2))}));
+    EXPECT_TRUE(reads("tan(10)", kS, {approx(std::tan(10 * std::numbers::pi / 180))}));
+    EXPECT_TRUE(reads("sqrt(2 + sqrt(2))/2", kS, {approx(std::cos(22.5 * std::numbers::pi / 180))}));
+    // A nested root that denests stays exact: √(2 + √3)/2 = cos 15°.
+    EXPECT_TRUE(reads("sqrt(2 + sqrt(3))/2", kS, {cos15}));
+}
+
+TEST(AnswerForms, InverseFunctionsGiveAnglesInAnAngleAnswer) {
+    EXPECT_TRUE(reads("acos(0.5)", kA, {60}));
+    EXPECT_TRUE(reads("arccos(1/2)", kA, {60}));
+    EXPECT_TRUE(reads("cos^-1(0.5)", kA, {60}));
+    EXPECT_TRUE(reads("cos^{-1}(1/2)", kA, {60}));
+    EXPECT_TRUE(reads("2acos(√3/2)", kA, {60}));
+    EXPECT_TRUE(reads("asin(1/2)", kA, {30}));
+    EXPECT_TRUE(reads("atan(1)", kA, {45}));
+    EXPECT_TRUE(reads("atan(-√3)", kA, {-60}));
+    EXPECT_TRUE(reads("acos(0.3)", kA, {approx(std::acos(0.3) * 180 / std::numbers::pi)}));
+    // Not radians: an angle from acos is the angle itself.
+    EXPECT_FALSE(read("acos(0.5)", kA).radians);
+    EXPECT_TRUE(read("pi/3", kA).radians);
+    // In a number, acos gives radians; inside cos, the angle: cos(acos(x)/2) is exact.
+    EXPECT_TRUE(reads("acos(0)", kS, {approx(std::numbers::pi / 2)}));
+    EXPECT_TRUE(reads("cos(acos(1/2)/2)", kS, {root(3, Rational(1, 2))}));
+}
+
+TEST(AnswerForms, PowersWithRationalExponents) {
+    EXPECT_TRUE(reads("2^(-1/2)", kS, {root(2, Rational(1, 2))}));
+    EXPECT_EQ(read("2^(-1/2)", kS).values[0].value, root(2, Rational(1, 2)));
+    EXPECT_TRUE(reads("(√2)^2", kS, {2}));
+    EXPECT_TRUE(reads("3^2", kS, {9}));
+    EXPECT_TRUE(reads("-3^2", kS, {-9}));
+    EXPECT_TRUE(reads("2^3^2", kS, {512}));
+    EXPECT_TRUE(reads("2^{1/2}", kS, {root(2)}));
+    EXPECT_TRUE(reads("(1/3)^-1", kS, {3}));
+    EXPECT_TRUE(reads("2^(1/3)", kS, {approx(std::cbrt(2.0))}));
+    EXPECT_TRUE(reads("[cos(30°)^2, 0, 0, 1/4]", kQ, {frac(3, 4), 0, 0, frac(1, 4)}));
+}
+
+TEST(AnswerForms, FunctionErrorsShowWhere) {
+    EXPECT_TRUE(invalid("2^i", kS, "only a rational exponent", 2));
+    EXPECT_TRUE(invalid("2^pi", kS, "only a rational exponent", 2));
+    EXPECT_TRUE(invalid("0^-1", kS, "0 to a negative power", 1));
+    EXPECT_TRUE(invalid("acos(2)", kA, "acos is undefined outside [-1, 1]", 0));
+    EXPECT_TRUE(invalid("cos(pi/4 deg)", kS, "an angle written with \u03C0 is in radians, not degrees", 9));
+    EXPECT_TRUE(invalid("cos pi/4", kS, "write the argument of cos in parentheses", 4));
+    EXPECT_TRUE(invalid("cos(15°", kS, "expected ')' to close the argument of cos", 8));
+    EXPECT_TRUE(invalid("tan(90)", kS, "tan is undefined there", 0));
+    EXPECT_TRUE(invalid("sqrt(-2)", kS, "sqrt of a negative number", 0));
+    EXPECT_TRUE(invalid("[cos(15°), 0, 0, foo]", kQ, "expected a number, found 'foo'", 18));
+    // Outside answers (solve operands), powers and functions are still not read.
+    try {
+        (void)parse_number("2^2");
+        ADD_FAILURE() << "2^2 was read";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "powers (^) are not supported");
+        EXPECT_EQ(e.position(), 1U);
+    }
+}
+
+// ---- decimal commas, MATLAB-style and space-separated lists ----
+
+TEST(AnswerForms, DecimalCommasWithSemicolons) {
+    EXPECT_TRUE(reads("[0,707; 0,707; 0; 0]", kQ, {frac(707, 1000), frac(707, 1000), 0, 0}));
+    EXPECT_TRUE(reads("(1,5; 2; 0,25)", kV, {frac(3, 2), 2, frac(1, 4)}));
+    EXPECT_TRUE(reads("[1,5; 2,5; 3,5]", kV, {frac(3, 2), frac(5, 2), frac(7, 2)}));
+    const StudentAnswer a = read("[0,7071; 0; 0; -0,7071]", kQ);
+    ASSERT_EQ(a.values.size(), 4U);
+    ASSERT_TRUE(a.values[0].digits.has_value());
+    EXPECT_TRUE(a.values[0].digits->decimal);
+    EXPECT_EQ(a.values[0].digits->significant_figures, 4);
+    EXPECT_EQ(a.values[0].digits->decimal_places, 4);
+    // Commas without ';' separate, as before.
+    EXPECT_TRUE(reads("[0, 707, 0, 0]", kQ, {0, 707, 0, 0}));
+    EXPECT_TRUE(invalid("[0, 707; 0; 0]", kQ, "',' is a decimal comma", 2));
+}
+
+TEST(AnswerForms, MatlabAndSpaceSeparatedLists) {
+    EXPECT_TRUE(reads("[1 2 3 4]", kQ, {1, 2, 3, 4}));
+    EXPECT_TRUE(reads("(1 2 3)", kV, {1, 2, 3}));
+    EXPECT_TRUE(reads("[1 -2 3]", kV, {1, -2, 3}));   // MATLAB: a sign after a space starts a component
+    EXPECT_TRUE(invalid("[1 - 2 3]", kV, "a vector has 3 components, found 2", 8));
+    EXPECT_TRUE(invalid("[1-2 3]", kV, "a vector has 3 components, found 2", 6));
+    EXPECT_TRUE(reads("[(1 - 2) 3 4]", kV, {-1, 3, 4}));
+    EXPECT_TRUE(reads("[√2/2 0 0 √2/2]", kQ, {root(2, Rational(1, 2)), 0, 0, root(2, Rational(1, 2))}));
+    EXPECT_TRUE(reads("[cos(15°) 0 0 sin(15°)]", kQ, {cos15, 0, 0, sin15}));
+    const std::vector<Number> m{1, 2, 3, 4, 5, 6, 7, 8, 9};
+    EXPECT_TRUE(reads("[1, 2, 3; 4, 5, 6; 7, 8, 9]", kM, m));
+    EXPECT_TRUE(reads("[1 2 3; 4 5 6; 7 8 9]", kM, m));
+    EXPECT_TRUE(reads("[0,5 0 0; 0 1 0; 0 0 1]", kM, {frac(1, 2), 0, 0, 0, 1, 0, 0, 0, 1}));
+    EXPECT_TRUE(invalid("[1 2 3; 4 5 6]", kM, "a matrix has 3 rows, found 2", 13));
+    // With commas, white space does not separate: 2 √3 is 2√3, and [1, 2 3, 4] is an error.
+    EXPECT_TRUE(reads("[2 √3, 0, 0, 0]", kQ, {root(3, 2), 0, 0, 0}));
+    EXPECT_TRUE(invalid("[1, 2 3, 4]", kQ, "expected ',' or ']' after a component", 6));
+    // A parenthesis of one sum is still a group.
+    EXPECT_TRUE(reads("(1 + 2 √3)/4", kS, {Number(Rational(1, 4)) + root(3, Rational(1, 2))}));
+}
+
+// ---- the exponential form ----
+
+TEST(AnswerForms, TheExponentialFormOfAPureQuaternion) {
+    const Number half_root2 = root(2, Rational(1, 2));
+    EXPECT_TRUE(reads("e^(pi/4 k)", kQ, {half_root2, 0, 0, half_root2}));
+    EXPECT_TRUE(reads("exp(πk/4)", kQ, {half_root2, 0, 0, half_root2}));
+    EXPECT_TRUE(reads("e^((pi/4)(1/3 i + 2/3 j + 2/3 k))", kQ,
+                      {half_root2, root(2, Rational(1, 6)), root(2, Rational(1, 3)), root(2, Rational(1, 3))}));
+    EXPECT_TRUE(reads("exp((pi/4)(i + j)/sqrt(2))", kQ, {half_root2, frac(1, 2), frac(1, 2), 0}));
+    EXPECT_TRUE(reads("e^{\\pi/6 i}", kQ, {root(3, Rational(1, 2)), frac(1, 2), 0, 0}));
+    EXPECT_TRUE(reads("e^(0.3 k)", kQ, {approx(std::cos(0.3)), 0, 0, approx(std::sin(0.3))}));
+    // |u| = π/8: no exact cosine, decimals.
+    EXPECT_TRUE(reads("e^(pi/8 j)", kQ, {approx(std::cos(std::numbers::pi / 8)), 0, approx(std::sin(std::numbers::pi / 8)), 0}));
+    EXPECT_TRUE(invalid("e^(1 + k)", kQ, "the exponent of e must be a pure quaternion", 2));
+    EXPECT_TRUE(invalid("e^(pi/4 k", kQ, "expected ')' to close the parenthesis", 9));
+}
+
+// ---- [0, x, y, z] for a vector ----
+
+TEST(AnswerForms, APureQuaternionIsAVectorWithANote) {
+    const StudentAnswer a = read("[0, 1, 2, 3]", kV);
+    EXPECT_TRUE(a.as_pure_quaternion);
+    EXPECT_EQ(a.numbers(), (std::vector<Number>{1, 2, 3}));
+    EXPECT_FALSE(read("(1, 2, 3)", kV).as_pure_quaternion);
+    EXPECT_TRUE(invalid("[1, 1, 2, 3]", kV, "expected a vector such as (1, 2, 3); this reads as a quaternion", 0));
+
+    Problem p;
+    p.kind = Kind::Rotate;
+    p.quaternions = {Quaternion{Exact::sqrt_of(2, Rational(1, 2)), 0, 0, Exact::sqrt_of(2, Rational(1, 2))}};
+    p.vector = Vec3{1, 0, 0};
+    const Solution s = solve(p); // 90° about z: (1, 0, 0) → (0, 1, 0)
+    const CheckResult r = check_answer(s, "[0, 0, 1, 0]", default_check_policy(Kind::Rotate));
+    EXPECT_EQ(r.verdict, Verdict::Correct);
+    EXPECT_NE(std::find(r.notes.begin(), r.notes.end(), "vector_as_pure_quaternion"), r.notes.end());
+    const auto keys = all_note_keys();
+    EXPECT_NE(std::find(keys.begin(), keys.end(), "vector_as_pure_quaternion"), keys.end());
+}
+
+// ---- axis words in solve operands ----
+
+TEST(AnswerForms, AxisWordsAreVectorOperands) {
+    const Problem x = read_problem(Kind::Rotation, {"x-axis", "90"});
+    ASSERT_TRUE(x.axis);
+    EXPECT_EQ(*x.axis, (Vec3{1, 0, 0}));
+    EXPECT_EQ(*read_problem(Kind::Rotation, {"Y-axis", "90"}).axis, (Vec3{0, 1, 0}));
+    EXPECT_EQ(*read_problem(Kind::Rotation, {"k", "90"}).axis, (Vec3{0, 0, 1}));
+    const Problem r = read_problem(Kind::Rotate, {"z-axis", "90", "i"});
+    EXPECT_EQ(*r.vector, (Vec3{1, 0, 0}));
+    EXPECT_EQ(solve(r).answer.values, (std::vector<Number>{0, 1, 0}));
+    EXPECT_THROW(read_problem(Kind::Rotation, {"w-axis", "90"}), InputError);
 }

@@ -115,7 +115,6 @@ TEST(ParseTokens, UnreadableCharactersAreInputErrors) {
     EXPECT_TRUE(input_error(lex, "1 \u20AC", "unexpected character '\u20AC'", 2));
     EXPECT_TRUE(input_error(lex, "1\xFF", "unexpected byte 0xFF", 1));
     EXPECT_TRUE(input_error(lex, "2 \\foo", "unknown LaTeX command '\\foo'", 2));
-    EXPECT_TRUE(input_error(lex, "2^2", "powers (^) are not supported", 1));
     EXPECT_TRUE(input_error(lex, "1 \\", "unexpected character '\\'", 2));
 }
 

@@ -3,6 +3,8 @@
 // key's own values, checked under the key's policy (answer_key_policy).
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -165,6 +167,127 @@ TEST(FairCheck, TheUnrotatedIntegerVectorGetsNoRoundingNote) {
         const CheckResult r = check(item, text);
         EXPECT_NE(r.verdict, Verdict::Correct) << what(item, text);
         EXPECT_TRUE(std::find(r.notes.begin(), r.notes.end(), "too_few_significant_figures") == r.notes.end())
+            << what(item, text);
+    }
+    EXPECT_GT(rotations, 2);
+}
+
+// ---- the forms students write (issue 15, deliverable 3) ----
+
+// The values with decimal commas and ';' between the components (MATLAB rows for a matrix).
+std::string with_decimal_commas(AnswerShape shape, const std::vector<double>& values, int places) {
+    std::vector<std::string> v;
+    for (const double x : values) {
+        std::string text = fmt::format("{:.{}f}", x, places);
+        std::replace(text.begin(), text.end(), '.', ',');
+        v.push_back(text);
+    }
+    switch (shape) {
+    case AnswerShape::Quaternion: return fmt::format("[{}; {}; {}; {}]", v[0], v[1], v[2], v[3]);
+    case AnswerShape::Vector: return fmt::format("({}; {}; {})", v[0], v[1], v[2]);
+    case AnswerShape::Matrix:
+        return fmt::format("[{} {} {}; {} {} {}; {} {} {}]", v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
+    case AnswerShape::Parts: return fmt::format("[{}; ({}; {}; {})]", v[0], v[1], v[2], v[3]);
+    case AnswerShape::Scalar:
+    case AnswerShape::Angle: break;
+    }
+    return {};
+}
+
+TEST(FairCheck, DecimalCommasOfTheKeysDecimalsAreCorrect) {
+    int lists = 0;
+    for (const auto& item : items()) {
+        const AnswerShape shape = item.solution.answer.shape;
+        if (shape == AnswerShape::Scalar || shape == AnswerShape::Angle) continue;
+        ++lists;
+        const std::string text = with_decimal_commas(shape, doubles(item.solution.answer), 4);
+        const CheckResult r = check(item, text);
+        EXPECT_EQ(r.verdict, Verdict::Correct) << what(item, text) << " " << r.message;
+    }
+    EXPECT_GT(lists, 20);
+}
+
+// A number of the exercise as a student types it.
+std::string typed(const Number& n) { return fmt::format("{:.12g}", n.to_double()); }
+
+// The rotation's axis and angle: x/sqrt(x^2 + y^2 + z^2) for each component, and θ.
+struct AxisAngleText {
+    std::vector<std::string> axis;
+    std::string length;
+    std::string theta;
+};
+
+std::optional<AxisAngleText> axis_angle_text(const Problem& p) {
+    if (!p.axis || !p.angle) return std::nullopt;
+    AxisAngleText t;
+    for (const auto& c : p.axis->components()) t.axis.push_back("(" + typed(c) + ")");
+    t.length = fmt::format("sqrt({}^2 + {}^2 + {}^2)", t.axis[0], t.axis[1], t.axis[2]);
+    t.theta = typed(p.angle->degrees);
+    return t;
+}
+
+// The rotation and exp exercises, with their axis and angle as typed.
+std::vector<std::pair<const SolvedExercise*, AxisAngleText>> axis_angle_items() {
+    std::vector<std::pair<const SolvedExercise*, AxisAngleText>> out;
+    for (const auto& item : items()) {
+        const Problem& p = item.solution.problem;
+        if (p.kind != Kind::Rotation && p.kind != Kind::Exp) continue;
+        if (auto t = axis_angle_text(p)) out.emplace_back(&item, std::move(*t));
+    }
+    return out;
+}
+
+TEST(FairCheck, TheRotationQuaternionWrittenWithCosAndSinIsCorrect) {
+    const auto rotations = axis_angle_items();
+    for (const auto& [exercise, text_of] : rotations) {
+        const SolvedExercise& item = *exercise;
+        const AxisAngleText* t = &text_of;
+        // [cos(θ/2°), sin(θ/2°)·x/|v|, sin(θ/2°)·y/|v|, sin(θ/2°)·z/|v|]
+        std::string text = fmt::format("[cos({}/2°)", t->theta);
+        for (const auto& c : t->axis) text += fmt::format(", sin({}/2°)·{}/{}", t->theta, c, t->length);
+        text += "]";
+        const CheckResult r = check(item, text);
+        EXPECT_EQ(r.verdict, Verdict::Correct) << what(item, text) << " " << r.message;
+        EXPECT_TRUE(r.notes.empty()) << what(item, text);
+    }
+    EXPECT_GT(rotations.size(), 5U);
+}
+
+TEST(FairCheck, TheExponentialFormFromTheAxisAndAngleIsCorrect) {
+    const auto exps = axis_angle_items();
+    int exact = 0;
+    for (const auto& [exercise, text_of] : exps) {
+        const SolvedExercise& item = *exercise;
+        const AxisAngleText* t = &text_of;
+        // e^((θ/2 in radians)·v̂) = e^((θ π/360)(x i + y j + z k)/|v|)
+        const std::string text = fmt::format("e^(({} pi/360)({} i + {} j + {} k)/{})", t->theta, t->axis[0], t->axis[1],
+                                             t->axis[2], t->length);
+        const CheckResult r = check(item, text);
+        EXPECT_EQ(r.verdict, Verdict::Correct) << what(item, text) << " " << r.message;
+        ASSERT_TRUE(r.read.has_value()) << what(item, text);
+        const auto& read = r.read->values;
+        if (std::all_of(read.begin(), read.end(), [](const AnswerValue& v) { return v.value.is_exact(); })) {
+            ++exact;
+            EXPECT_EQ(r.read->numbers(), item.solution.answer.values) << what(item, text);
+        }
+        // exp(...) reads the same.
+        const std::string exp_text = "exp" + text.substr(2);
+        EXPECT_EQ(check(item, exp_text).verdict, Verdict::Correct) << what(item, exp_text);
+    }
+    EXPECT_GT(exps.size(), 5U);
+    EXPECT_GT(exact, 0); // the special angles read exactly
+}
+
+TEST(FairCheck, TheRotatedVectorAsAPureQuaternionIsCorrectWithANote) {
+    int rotations = 0;
+    for (const auto& item : items()) {
+        if (item.solution.problem.kind != Kind::Rotate) continue;
+        ++rotations;
+        const std::vector<double> v = doubles(item.solution.answer);
+        const std::string text = fmt::format("[0, {:.4f}, {:.4f}, {:.4f}]", v[0], v[1], v[2]);
+        const CheckResult r = check(item, text);
+        EXPECT_EQ(r.verdict, Verdict::Correct) << what(item, text);
+        EXPECT_TRUE(std::find(r.notes.begin(), r.notes.end(), "vector_as_pure_quaternion") != r.notes.end())
             << what(item, text);
     }
     EXPECT_GT(rotations, 2);

@@ -17,10 +17,11 @@ namespace qtutor {
 
 namespace {
 
-constexpr std::array<std::string_view, 6> notes{{
+constexpr std::array<std::string_view, 7> notes{{
     "negated_rotation",
     "negated_rotation_refused",
     "given_in_radians",
+    "vector_as_pure_quaternion",
     "too_few_significant_figures",
     "zeros_only",
     "mistake_no_credit",
@@ -251,6 +252,7 @@ CheckResult check_answer_with(const Problem& problem, const Answer& expected, st
     CheckResult result;
     result.read = s;
     if (s.radians) add_note(result, "given_in_radians");
+    if (s.as_pure_quaternion) add_note(result, "vector_as_pure_quaternion");
     if (s.shape != shape) {
         // Read only because a mistake has this shape: name it, or refuse the shape.
         for (const auto& m : mistakes()) {

@@ -76,7 +76,8 @@ struct CheckResult {
     // The key of the common mistake (content/mistakes.json) the answer is, if any.
     std::optional<std::string> mistake;
     // Note keys (content/mistakes.json): "negated_rotation", "negated_rotation_refused",
-    // "given_in_radians", "too_few_significant_figures".
+    // "given_in_radians", "vector_as_pure_quaternion", "too_few_significant_figures", "zeros_only",
+    // "mistake_no_credit".
     std::vector<std::string> notes;
     // How the answer was read (its shape may be a mistake's: a quaternion for a dot
     // product); empty for Invalid.

@@ -244,8 +244,8 @@ private:
 
     // Part `index` of a number or sum: exact, or approximate when π is in it.
     static AnswerValue part(const WrittenItem& item, std::size_t index) {
-        const Exact& c = item.parts[index];
-        if (item.pi_power == 0) return {Number(c), item.literals[index]};
+        const Number& c = item.parts[index];
+        if (item.pi_power == 0) return {c, item.literals[index]};
         if (c.is_zero()) return {Number(0), std::nullopt};
         return {Number::approximate(c.to_double() * std::pow(std::numbers::pi, item.pi_power)), std::nullopt};
     }
@@ -271,14 +271,14 @@ private:
     void angle(StudentAnswer& answer, const WrittenAnswer& written, std::size_t offset) const {
         const WrittenItem& item = written.item;
         if (item.is_list || item.has_unit) wrong_shape(item, offset);
-        const Exact& x = item.parts[0];
+        const Number& x = item.parts[0];
         if (item.pi_power == 0) {
             if (written.unit == WrittenAngleUnit::Radians) {
                 answer.radians = true;
                 answer.values.push_back({Angle::from_radians(x.to_double()).degrees, item.literals[0]});
                 return;
             }
-            answer.values.push_back({Number(x), item.literals[0]});
+            answer.values.push_back({x, item.literals[0]});
             return;
         }
         if (item.pi_power != 1) {
@@ -287,13 +287,14 @@ private:
         if (written.unit == WrittenAngleUnit::Degrees) {
             refuse("an angle written with \u03C0 is in radians, not degrees", offset + written.unit_position);
         }
-        answer.radians = true;
-        if (!x.is_rational()) {
+        // acos(0.5) is the angle itself, whichever unit a calculator would show it in.
+        answer.radians = !(item.arc && written.unit == WrittenAngleUnit::None);
+        if (!x.is_exact() || !x.exact().is_rational()) {
             answer.values.push_back({Number::approximate(x.to_double() * 180.0), std::nullopt});
             return;
         }
         try {
-            answer.values.push_back({Angle::from_pi_radians(x.rational()).degrees, std::nullopt});
+            answer.values.push_back({Angle::from_pi_radians(x.exact().rational()).degrees, std::nullopt});
         } catch (const Error&) {
             refuse("number too large for exact arithmetic", offset + item.begin);
         }
@@ -339,6 +340,13 @@ private:
         const Reading reading = reading_of(item);
         if (reading == Reading::Vector) {
             components(answer, item.items, offset);
+            return;
+        }
+        // [0, x, y, z]: the pure quaternion [0, v′] of q[0, v]q̃, whose vector part is the answer.
+        if (reading == Reading::Quaternion && number_of(item.items[0], offset, true).value.is_zero() &&
+            item.items[0].parts[0].is_exact()) {
+            answer.as_pure_quaternion = true;
+            components(answer, std::vector<WrittenItem>(item.items.begin() + 1, item.items.end()), offset);
             return;
         }
         if (reading != Reading::OtherList) wrong_shape(item, offset);

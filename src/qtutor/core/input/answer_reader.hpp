@@ -30,6 +30,8 @@ struct StudentAnswer {
     // An angle written in radians (1.15 rad, π/2): values hold degrees, and a
     // literal's digits are digits of radians.
     bool radians = false;
+    // A vector answer written as the pure quaternion [0, x, y, z]: values hold x, y, z.
+    bool as_pure_quaternion = false;
 
     // The values alone, in order.
     std::vector<Number> numbers() const;
@@ -52,14 +54,18 @@ using ReadAnswer = std::variant<StudentAnswer, InvalidAnswer>;
 // before the last top-level '=', '≈' or ':' is skipped in each: q = ..., θ ≈ 65.9°):
 //   Quaternion: [a, b, c, d], (a, b, c, d), <a, b, c, d>, [a, (x, y, z)],
 //               [a, <x, y, z>], a + bi + cj + dk (any order, implicit coefficients)
-//   Vector:     (x, y, z), <x, y, z>, ⟨x, y, z⟩, [x, y, z], xi + yj + zk
-//   Matrix:     [[a, b, c], [d, e, f], [g, h, i]], with ( ) too, \begin{bmatrix} ... \end{bmatrix}
+//   Vector:     (x, y, z), <x, y, z>, ⟨x, y, z⟩, [x, y, z], xi + yj + zk, and the pure
+//               quaternion [0, x, y, z] (as_pure_quaternion)
+//   Matrix:     [[a, b, c], [d, e, f], [g, h, i]], with ( ) too, \begin{bmatrix} ... \end{bmatrix},
+//               [a, b, c; d, e, f; g, h, i] and [a b c; d e f; g h i] (MATLAB)
 //   Parts:      5, (3, 1, 7) | a = 5, v = (3, 1, 7) | 5 and (3, 1, 7) | [5, (3, 1, 7)] |
 //               real part: 5, vector part: (3, 1, 7)
 //               (';' separates too; the vector part may be 3i + j + 7k)
 //   Angle:      65.9, 65.9°, 65.9 deg, 65.9 degrees (degrees), 1.15 rad, π/2 (radians)
 //   Scalar:     a number
-// Numbers are those of parse_number, plus π (an approximate number outside angles).
+// Numbers are those of parse_number, plus π (an approximate number outside angles) and
+// the functions and powers of parse_written_answer; the components of a bracket may be
+// separated by white space ([1 2 3]) or by ';' with decimal commas ([0,707; 0; 0; 0,707]).
 // Anything else is an InvalidAnswer, never an error; a well-formed answer of
 // another shape says what it reads as ("expected a quaternion such as [1, 2, 3, 4];
 // this reads as a vector").

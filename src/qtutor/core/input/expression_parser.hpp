@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <deque>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -16,7 +17,9 @@
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/input/input_lexer.hpp"
 #include "qtutor/core/input/input_parser.hpp"
+#include "qtutor/core/math/angle.hpp"
 #include "qtutor/core/math/exact.hpp"
+#include "qtutor/core/math/number.hpp"
 
 namespace qtutor::detail {
 
@@ -26,10 +29,18 @@ namespace qtutor::detail {
 //   chain    := juxt (('*' | '/') juxt)*
 //   juxt     := factor implicit*                    implicit: a factor that starts with
 //                                                   √ sqrt π pi ( { \frac, never a digit
-//   factor   := ('+' | '-') factor | primary
+//   factor   := ('+' | '-') factor | primary ['^' factor]
 //   primary  := NUMBER | '(' sum ')' | '{' sum '}' | root factor | π | \frac{sum}{sum} | unit
+//             | function                           answer mode only, as are powers
+//   function := (cos | sin | tan) argument | (acos | arccos | cos^-1 | asin | ... ) argument
+//             | (e '^' factor | exp '(' sum ')')   argument := '(' sum [unit] ')' | NUMBER [unit]
 // A unit after a whole chain scales the chain (√2/2 i is (√2/2)·i), while side-by-side
 // factors bind tighter than * and / (1/2√3 is 1/(2√3)), as textbooks write them.
+// cos, sin and tan take degrees unless the argument has π or is marked rad; acos, asin and
+// atan give radians (a multiple of π), which an angle answer reads as the angle itself.
+// Exact where the exact arithmetic has the value (cos 15°, 2^(-1/2), √(2 + √3)), a decimal
+// approximation otherwise. In a bracket without commas, white space separates components
+// as in MATLAB (m_space_separates): [1 -2 3] is three numbers, [1 - 2 3] two.
 
 constexpr int max_depth = 200; // nested parentheses, roots and signs
 
@@ -44,7 +55,7 @@ enum class Mode {
 // A partial result: w + x i + y j + z k (only w outside quaternion and answer mode),
 // times π^pi_power (only in angle and answer mode).
 struct Value {
-    std::array<Exact, 4> parts{};
+    std::array<Number, 4> parts{};
     bool has_unit = false;
     int pi_power = 0;
     std::size_t pi_position = 0; // where π first appeared, for errors about it
@@ -53,15 +64,19 @@ struct Value {
     std::array<int, 4> terms{};
     std::array<std::optional<LiteralDigits>, 4> literals{};
     bool bare_unit = false; // just i, j or k, so a factor next to it is that part's coefficient
+    bool arc = false;       // holds the result of acos, asin or atan (an angle in radians)
 
     bool is_zero() const {
-        return std::all_of(parts.begin(), parts.end(), [](const Exact& p) { return p.is_zero(); });
+        return std::all_of(parts.begin(), parts.end(), [](const Number& p) { return p.is_zero(); });
     }
 };
 
 // Whether the token is the word (or one of the words), in any case: "Deg", "RAD".
 bool is_word(const Token& t, std::string_view word);
 bool is_any_word(const Token& t, std::initializer_list<std::string_view> words);
+
+// An angle's unit mark after a number: ° deg degree degrees, rad radian radians.
+enum class AngleMark { None, Degrees, Radians };
 
 // The token cursor, its errors and the grammar; the readers derive from it.
 class ExpressionParser {
@@ -95,6 +110,24 @@ protected:
     // A number or sum in the current mode: sum := term (('+' | '-') term)*.
     Value sum();
 
+    // Reads an angle's unit mark if one is next; `position` is set to where it starts.
+    AngleMark angle_mark(std::size_t& position);
+    // The angle a value with its mark writes: degrees unless it has π (radians) or is marked
+    // rad. Fails (π², π marked as degrees) at the value's π or at the mark.
+    Angle angle_of(const Value& v, AngleMark mark, std::size_t mark_position) const;
+
+    // Called right after the opening bracket of a list: how its components are separated.
+    // A ';' with ',' is a MATLAB matrix when it has 3 rows of 3 entries, and otherwise
+    // each ',' between digits is a decimal comma (0,707), merged here into one number.
+    struct ListSeparators {
+        bool commas = false;     // ',' separates (no white space does)
+        bool semicolons = false; // ';' separates rows, or components written with decimal commas
+    };
+    ListSeparators list_separators();
+    // Whether white space before the next token ends a component (m_space_separates).
+    bool space_before_next() const { return m_space_separates && peek().begin > m_last_end; }
+
+    bool m_space_separates = false; // in a bracket without commas: white space separates
     Mode m_mode = Mode::Number;
     int m_depth = 0;           // factors being read, one inside the other
     std::size_t m_last_end = 0; // where the last token read ends
@@ -108,6 +141,8 @@ private:
     bool starts_pi() const { return at(TokenKind::Pi) || is_word(peek(), "pi"); }
     bool starts_fraction() const;
     bool starts_implicit_factor() const;
+    bool starts_function() const;
+    bool sign_starts_component() const;
 
     // ---- arithmetic on partial results ----
 
@@ -129,10 +164,18 @@ private:
     Value pi();
     Value fraction();
     Value unit();
+    Value power(const Value& base);
+    Value function();
+    Value trig(const std::string& name, std::size_t position);
+    Value arc(const std::string& name, std::size_t position);
+    Value exponential(std::size_t position);
+    Value argument(const std::string& name, bool angle, AngleMark& mark, std::size_t& mark_position);
+    Number root_of(const Number& x, std::size_t position) const;
 
     std::string_view m_text;
     std::vector<Token> m_tokens;
     std::size_t m_index = 0;
+    std::deque<std::string> m_merged; // the texts of decimal-comma numbers, read as 0.707
 };
 
 } // namespace qtutor::detail

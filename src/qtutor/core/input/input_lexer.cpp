@@ -50,8 +50,9 @@ constexpr std::array<Spelling, 9> latex_symbols{{
     {"rangle", TokenKind::RightAngle},
 }};
 
-// LaTeX commands the parser reads itself (fractions, unit vectors, matrix environments).
-constexpr std::array<std::string_view, 7> latex_commands{{"frac", "dfrac", "tfrac", "vec", "mathbf", "begin", "end"}};
+// LaTeX commands the parser reads itself (fractions, unit vectors, matrix environments, functions).
+constexpr std::array<std::string_view, 14> latex_commands{{"frac", "dfrac", "tfrac", "vec", "mathbf", "begin", "end", "cos",
+                                                            "sin", "tan", "arccos", "arcsin", "arctan", "exp"}};
 
 class Lexer {
 public:
@@ -162,7 +163,7 @@ private:
         fail("unknown LaTeX command '\\" + std::string(name) + "'", begin);
     }
 
-    // ^\circ and ^{\circ} are LaTeX's degree sign; no other power is read.
+    // ^\circ and ^{\circ} are LaTeX's degree sign; any other ^ is a power (Power).
     void degree_superscript() {
         const std::size_t begin = m_pos;
         ++m_pos;
@@ -184,7 +185,7 @@ private:
                 return;
             }
         }
-        fail("powers (^) are not supported", begin);
+        push(TokenKind::Power, begin, begin + 1);
     }
 
     bool ascii_symbol(char c) {
@@ -203,6 +204,7 @@ private:
         case '<': kind = TokenKind::LeftAngle; break;
         case '>': kind = TokenKind::RightAngle; break;
         case ',': kind = TokenKind::Comma; break;
+        case ';': kind = TokenKind::Semicolon; break;
         case '&': kind = TokenKind::Ampersand; break;
         default: return false;
         }

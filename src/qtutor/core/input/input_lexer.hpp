@@ -29,6 +29,8 @@ enum class TokenKind {
     LeftAngle,    // < ⟨
     RightAngle,   // > ⟩
     Comma,        // ,
+    Semicolon,    // ; (between components written with decimal commas, or between matrix rows)
+    Power,        // ^ (not ^\circ, which is Degree)
     Ampersand,    // & (a column break in a LaTeX matrix)
     RowBreak,     // \\ (a row break in a LaTeX matrix)
     End,          // end of input; begin = end = the input's size

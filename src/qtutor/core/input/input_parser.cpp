@@ -50,32 +50,10 @@ public:
         expect_input("an angle such as 90 or pi/2");
         m_mode = Mode::Angle;
         const Value v = sum();
-        enum class Unit { None, Degrees, Radians };
-        Unit unit = Unit::None;
-        const Token& marker = peek();
-        if (marker.kind == TokenKind::Degree || is_any_word(marker, {"deg", "degree", "degrees"})) {
-            unit = Unit::Degrees;
-            advance();
-        } else if (is_any_word(marker, {"rad", "radian", "radians"})) {
-            unit = Unit::Radians;
-            advance();
-        }
+        std::size_t mark_position = 0;
+        const AngleMark mark = angle_mark(mark_position);
         expect_end("the angle");
-
-        const Exact& x = v.parts[0];
-        if (x.is_zero()) return Angle::from_degrees(Number(0));
-        if (v.pi_power == 0) {
-            if (unit == Unit::Radians) return Angle::from_radians(x.to_double());
-            // Angle is exact only for rational degrees; √2° is kept as a decimal.
-            if (x.is_rational()) return Angle::from_degrees(Number(x));
-            return Angle::from_degrees(Number::approximate(x.to_double()));
-        }
-        if (v.pi_power != 1) fail("an angle must be a number of degrees or a multiple of π", v.pi_position);
-        if (unit == Unit::Degrees) fail("an angle written with π is in radians, not degrees", marker.begin);
-        if (!x.is_rational()) return Angle::from_degrees(Number::approximate(x.to_double() * 180.0));
-        std::optional<Angle> angle;
-        guarded(v.pi_position, [&] { angle = Angle::from_pi_radians(x.rational()); });
-        return *angle;
+        return angle_of(v, mark, mark_position);
     }
 
 private:
@@ -93,7 +71,7 @@ private:
         }
         const Mode saved = m_mode;
         m_mode = Mode::Number;
-        std::vector<Exact> components;
+        std::vector<Number> components;
         std::vector<std::size_t> starts;
         for (;;) {
             starts.push_back(peek().begin);
@@ -116,7 +94,7 @@ private:
     Quaternion bracket_quaternion() {
         advance();
         m_mode = Mode::Number;
-        std::vector<Exact> components;
+        std::vector<Number> components;
         std::vector<std::size_t> starts;
         for (;;) {
             const std::size_t start = peek().begin;

@@ -67,12 +67,14 @@ struct WrittenItem {
     bool is_list = false;
 
     // A number or a sum: the coefficients of 1, i, j, k, all times π^pi_power.
-    std::array<Exact, 4> parts{};
+    // Exact, or decimals where a function has no exact value there (cos 22.5°).
+    std::array<Number, 4> parts{};
     // The coefficients written as one number literal (0.707 in 0.707 + 0.707i), with their digits.
     std::array<std::optional<LiteralDigits>, 4> literals{};
     bool has_unit = false; // i, j or k appears
     int pi_power = 0;
     std::size_t pi_position = 0; // where π first appears
+    bool arc = false;            // acos, asin or atan wrote it: an angle, not a number of radians typed
 
     // A list: its bracket and items. A LaTeX matrix environment of one row or one
     // column is a flat list; of several rows, a list of rows.
@@ -91,10 +93,13 @@ struct WrittenAnswer {
 };
 
 // Reads an answer of any shape, as the numbers above plus i, j, k (a + bi + cj + dk,
-// any order, implicit coefficients), π (radians or the number π), bracketed lists
-// [..] (..) <..> ⟨..⟩, nested (200 deep at most; a '(' starts a list only when a comma
-// follows inside it), LaTeX \begin{bmatrix} a & b \\ c & d \end{bmatrix} (also
-// pmatrix, Bmatrix, matrix), and a trailing angle unit. It says what was written and
+// any order, implicit coefficients), π (radians or the number π), the functions sqrt,
+// cos, sin, tan, acos, asin, atan, e^ and exp and powers ^ (expression_parser.hpp),
+// bracketed lists [..] (..) <..> ⟨..⟩, nested (200 deep at most; a '(' starts a list
+// only when a comma, a ';' or space-separated numbers follow inside it), separated by
+// ',', by ';' with decimal commas (0,707; 0,5), by white space (MATLAB: [1 -2 3]),
+// with ';' between rows ([1 2 3; 4 5 6; 7 8 9]), LaTeX \begin{bmatrix} a & b \\ c & d
+// \end{bmatrix} (also pmatrix, Bmatrix, matrix), and a trailing angle unit. It says what was written and
 // leaves deciding whether that fits the expected shape to the caller. Throws
 // InputError as the functions above do.
 WrittenAnswer parse_written_answer(std::string_view text);

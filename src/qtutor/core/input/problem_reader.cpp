@@ -1,5 +1,7 @@
 #include "qtutor/core/input/problem_reader.hpp"
 
+#include <cctype>
+#include <optional>
 #include <string_view>
 
 #include "qtutor/core/base/errors.hpp"
@@ -28,6 +30,24 @@ std::string count_message(const KindInfo& info, const std::vector<std::vector<st
     return message + ", got " + std::to_string(got);
 }
 
+// x-axis, y-axis, z-axis and i, j, k as a vector operand: (1, 0, 0), (0, 1, 0), (0, 0, 1).
+std::optional<Vec3> axis_word(std::string_view text) {
+    while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+    while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+    const auto is = [&](std::string_view axis, std::string_view unit) {
+        if (text == unit) return true;
+        if (text.size() != axis.size()) return false;
+        for (std::size_t i = 0; i < text.size(); ++i) {
+            if (std::tolower(static_cast<unsigned char>(text[i])) != axis[i]) return false;
+        }
+        return true;
+    };
+    if (is("x-axis", "i")) return Vec3{1, 0, 0};
+    if (is("y-axis", "j")) return Vec3{0, 1, 0};
+    if (is("z-axis", "k")) return Vec3{0, 0, 1};
+    return std::nullopt;
+}
+
 void read_operand(Problem& problem, const OperandName& operand, const std::string& text) {
     switch (operand.type) {
     case Operand::Quaternion:
@@ -39,9 +59,11 @@ void read_operand(Problem& problem, const OperandName& operand, const std::strin
     case Operand::Angle:
         problem.angle = parse_angle(text);
         return;
-    case Operand::Vector:
-        (operand.field == OperandField::Axis ? problem.axis : problem.vector) = parse_vector(text);
+    case Operand::Vector: {
+        const std::optional<Vec3> axis = axis_word(text);
+        (operand.field == OperandField::Axis ? problem.axis : problem.vector) = axis ? *axis : parse_vector(text);
         return;
+    }
     }
 }
 

@@ -24,16 +24,10 @@ public:
         m_mode = Mode::Answer;
         WrittenAnswer answer;
         answer.item = written_item();
-        const Token& marker = peek();
-        if (marker.kind == TokenKind::Degree || is_any_word(marker, {"deg", "degree", "degrees"})) {
-            answer.unit = WrittenAngleUnit::Degrees;
-        } else if (is_any_word(marker, {"rad", "radian", "radians"})) {
-            answer.unit = WrittenAngleUnit::Radians;
-        }
-        if (answer.unit != WrittenAngleUnit::None) {
-            answer.unit_position = marker.begin;
-            advance();
-        }
+        const AngleMark mark = angle_mark(answer.unit_position);
+        answer.unit = mark == AngleMark::Degrees   ? WrittenAngleUnit::Degrees
+                      : mark == AngleMark::Radians ? WrittenAngleUnit::Radians
+                                                   : WrittenAngleUnit::None;
         expect_end("the answer");
         return answer;
     }
@@ -64,6 +58,7 @@ private:
             item.has_unit = v.has_unit;
             item.pi_power = v.pi_power;
             item.pi_position = v.pi_position;
+            item.arc = v.arc;
         }
         --m_depth;
         return item;
@@ -87,14 +82,43 @@ private:
             closer_text = open.text == "<" ? "'>'" : open.text == "\u27E8" ? "'\u27E9'" : "'\\rangle'";
             list.bracket = WrittenBracket::Angle;
         }
+        // Without commas, white space separates the components (MATLAB); ';' ends a row.
+        const ListSeparators separators = list_separators();
+        const bool spaces = m_space_separates;
+        std::vector<std::vector<WrittenItem>> rows(1);
         for (;;) {
-            list.items.push_back(written_item());
-            if (accept(TokenKind::Comma)) continue;
+            m_space_separates = !separators.commas;
+            rows.back().push_back(written_item());
+            m_space_separates = !separators.commas;
+            if (separators.commas && accept(TokenKind::Comma)) continue;
+            if (accept(TokenKind::Semicolon)) {
+                rows.emplace_back();
+                continue;
+            }
             if (at(closer)) break;
             if (at(TokenKind::End)) fail("expected " + closer_text + " to close the bracket", peek().begin);
+            if (!separators.commas && space_before_next()) continue;
             fail("expected ',' or " + closer_text + " after a component", peek().begin);
         }
+        m_space_separates = spaces;
         list.end = advance().end;
+        const bool one_per_row = std::all_of(rows.begin(), rows.end(), [](const auto& r) { return r.size() == 1; });
+        if (rows.size() == 1 || one_per_row) {
+            // [1 2 3], [0,707; 0,707; 0; 0]: one list of components.
+            for (auto& r : rows) {
+                for (auto& i : r) list.items.push_back(std::move(i));
+            }
+            return list;
+        }
+        for (auto& r : rows) {
+            WrittenItem row;
+            row.is_list = true;
+            row.bracket = list.bracket;
+            row.begin = r.empty() ? list.begin : r.front().begin;
+            row.end = r.empty() ? list.end : r.back().end;
+            row.items = std::move(r);
+            list.items.push_back(std::move(row));
+        }
         return list;
     }
 
@@ -121,6 +145,8 @@ private:
         std::vector<std::vector<WrittenItem>> rows;
         std::vector<WrittenItem> row;
         const std::string end_text = "\\end{" + name + "}";
+        const bool spaces = m_space_separates;
+        m_space_separates = false;
         while (!at_command("end")) {
             row.push_back(written_item());
             if (accept(TokenKind::Ampersand)) continue;
@@ -133,6 +159,7 @@ private:
             if (at(TokenKind::End)) fail("expected " + end_text + " to close the matrix", peek().begin);
             fail("expected '&', '\\\\' or " + end_text + " after an entry", peek().begin);
         }
+        m_space_separates = spaces;
         if (!row.empty()) rows.push_back(std::move(row));
         const std::size_t end_position = advance().begin;
         std::size_t end_name_position = 0;
