@@ -152,9 +152,7 @@ std::string rule_text(const SectionSpec& section, DocumentFormat format) {
 std::string math(const Expr& e, DocumentFormat format, const PrintOptions& options) {
     if (format == DocumentFormat::Html) return html_math(e, options);
     if (format == DocumentFormat::Latex) return "$" + print(e, Syntax::Latex, options) + "$";
-    PrintOptions markdown = options;
-    markdown.latex_breaks = false;
-    return markdown_math(print(e, Syntax::Latex, markdown));
+    return markdown_formula(e, options);
 }
 
 json item_data(const SolvedExercise& item, int number, Document document, DocumentFormat format,

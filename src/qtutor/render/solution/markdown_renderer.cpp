@@ -12,9 +12,7 @@ namespace {
 
 class MarkdownRenderer {
 public:
-    MarkdownRenderer(const PrintOptions& options, const PhraseSource& phrases) : m_options(options), m_phrases(phrases) {
-        m_options.latex_breaks = false;
-    }
+    MarkdownRenderer(const PrintOptions& options, const PhraseSource& phrases) : m_options(options), m_phrases(phrases) {}
 
     std::string render(const Solution& solution) {
         const KindInfo& info = kind_info(solution.problem.kind);
@@ -42,7 +40,7 @@ private:
         }
     }
 
-    std::string math(const Expr& e) const { return markdown_math(print(e, Syntax::Latex, m_options)); }
+    std::string math(const Expr& e) const { return markdown_formula(e, m_options); }
 
     // A list item (or a paragraph for a note): the phrase, a hard line break
     // (backslash), the math on the item's content column, then nested items
@@ -66,6 +64,12 @@ private:
 };
 
 } // namespace
+
+std::string markdown_formula(const Expr& e, const PrintOptions& options) {
+    PrintOptions markdown = options;
+    markdown.latex_breaks = false;
+    return markdown_math(print(e, Syntax::Latex, markdown));
+}
 
 std::string render_markdown(const Solution& solution, const PrintOptions& options, const PhraseSource& phrases) {
     return MarkdownRenderer(options, phrases).render(solution);

@@ -15,6 +15,10 @@ namespace qtutor {
 std::string render_markdown(const Solution& solution, const PrintOptions& options = {},
                             const PhraseSource& phrases = catalog_phrase);
 
+// One expression as a Markdown $…$ span, as render_markdown writes its math: LaTeX
+// without \allowbreak (MathJax 3 does not know it), made safe by markdown_math.
+std::string markdown_formula(const Expr& e, const PrintOptions& options = {});
+
 // The steps, "**Answer:**" and the notes of render_markdown, without its title
 // and given data: for embedding under an exercise whose prompt states them.
 // Throws like render_markdown.

@@ -8,6 +8,7 @@
 #include "qtutor/core/solve/names.hpp"
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/render/solution/html_renderer.hpp"
+#include "qtutor/render/solution/markdown_renderer.hpp"
 #include "qtutor/render/text/html_text.hpp"
 #include "qtutor/render/text/latex_text.hpp"
 #include "qtutor/render/text/markdown_text.hpp"
@@ -37,11 +38,7 @@ Expr given_quaternion(const Quaternion& q) {
 std::string math(const Expr& e, PromptSyntax syntax, const PrintOptions& options) {
     switch (syntax) {
     case PromptSyntax::Unicode: return print(e, Syntax::Unicode, options);
-    case PromptSyntax::Markdown: {
-        PrintOptions markdown = options;
-        markdown.latex_breaks = false; // MathJax 3 does not know \allowbreak
-        return markdown_math(print(e, Syntax::Latex, markdown));
-    }
+    case PromptSyntax::Markdown: return markdown_formula(e, options);
     case PromptSyntax::Latex: return "$" + print(e, Syntax::Latex, options) + "$";
     case PromptSyntax::Html: return html_math(e, options);
     }
