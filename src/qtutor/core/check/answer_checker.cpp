@@ -118,7 +118,7 @@ struct Tolerance {
 
 enum class Target { Answer, Mistake };
 
-Tolerance tolerance_of(AnswerShape shape, const std::vector<Number>& targets, const CheckPolicy& policy, Target target) {
+Tolerance tolerance_of(AnswerShape shape, std::span<const Number> targets, const CheckPolicy& policy, Target target) {
     Tolerance t;
     if (shape == AnswerShape::Angle) {
         t.angle = true;
@@ -202,7 +202,7 @@ CheckPolicy default_check_policy(Kind kind) {
 std::span<const std::string_view> all_note_keys() { return notes; }
 
 double decimal_tolerance(AnswerShape shape, std::span<const Number> values, const CheckPolicy& policy) {
-    const Tolerance t = tolerance_of(shape, std::vector<Number>(values.begin(), values.end()), policy, Target::Answer);
+    const Tolerance t = tolerance_of(shape, values, policy, Target::Answer);
     const double rule3 = t.angle ? t.degrees : t.place ? 0.5 * std::pow(10.0, *t.place) : 0.0;
     return std::max(rule3, policy.absolute_tolerance);
 }
@@ -273,11 +273,13 @@ CheckResult check_answer_with(const Problem& problem, const Answer& expected, st
         result.components = components_of(shape, direct);
         return result;
     }
-    if (shape == AnswerShape::Quaternion && all_equal(compare_all(s, shape, expected.values, policy, true), expected.values.size())) {
+    const std::vector<Comparison> negated =
+        shape == AnswerShape::Quaternion ? compare_all(s, shape, expected.values, policy, true) : std::vector<Comparison>{};
+    if (all_equal(negated, expected.values.size())) {
         if (negation_allowed) {
             result.verdict = Verdict::Correct;
             result.score = 1.0;
-            result.components = components_of(shape, compare_all(s, shape, expected.values, policy, true));
+            result.components = components_of(shape, negated);
             add_note(result, "negated_rotation");
             return result;
         }
