@@ -50,6 +50,7 @@ gtest_discover_tests(test_core_content DISCOVERY_TIMEOUT 60)
 set(QTUTOR_TEST_RENDER_SOURCES
   render/test_decimal_answers.cpp
   render/test_fair_check.cpp
+  render/test_level_caps.cpp
   render/test_practice_text.cpp
   render/test_printers.cpp
   render/test_render_solved.cpp

@@ -180,6 +180,10 @@ TEST(ContentCatalog, BadContentIsRejectedPrecisely) {
     expect_rejected([](auto& j) { j["difficulties"]["easy"]["perfect_square_norm"][0] = "dot"; },
                     "only length, normalize and inverse can ask for a perfect-square N(q)");
     expect_rejected([](auto& j) { j["difficulties"].erase("hard"); }, "difficulties: missing key \"hard\"");
+    expect_rejected([](auto& j) { j["difficulties"]["medium"]["caps"]["radicand"] = 0; },
+                    "difficulties.medium.caps.radicand: 0 is outside [1, 1000000000]");
+    expect_rejected([](auto& j) { j["difficulties"]["easy"]["caps"].erase("surds"); },
+                    "difficulties.easy.caps: missing key \"surds\"");
     expect_rejected([](auto& j) { j["sections"][7]["exercises"][0]["points"] = 6; },
                     "sections[7].exercises[0].points: a product answer is checked in 4 shares, so its points must be a multiple of 4");
     expect_rejected([](auto& j) { j["sections"][0]["exercises"][0]["points"] = 4; },

@@ -301,13 +301,13 @@ TEST(CheckCommand, AKeyFromSheetIsAcceptedForEveryKind) {
 TEST(CheckCommand, ALongDecimalIsReadExactlyAndShownAsTyped) {
     const fs::path key =
         make_key(fresh_folder("check-long-decimal"), {"--sections", "rotation", "--seed", "3", "--count", "6"});
-    ASSERT_EQ(key_item(key, "rotation-2")["answer"]["exact"][0], "-sqrt(2)/2");
+    ASSERT_EQ(key_item(key, "rotation-1")["answer"]["exact"], json::parse(R"(["sqrt(2)/2", "-sqrt(6)/6", "-sqrt(6)/6", "sqrt(6)/6"])"));
     const std::string root_half = "0.70710678118654752440084436210484903928";
-    const auto r = check({"--key", key.string(), "--item", "rotation-2", "--answer", "[-" + root_half + ", 0, -0.5, 0.50]"});
+    const auto r = check({"--key", key.string(), "--item", "rotation-1", "--answer", "[" + root_half + ", -0.408, -0.40820, 0.408]"});
     EXPECT_EQ(r.status, 0) << r.out << r.err;
-    EXPECT_CONTAINS(r.out, "Read as: q = [\u2212" + root_half + ", 0, \u22120.5, 0.50]\n");
+    EXPECT_CONTAINS(r.out, "Read as: q = [" + root_half + ", \u22120.408, \u22120.40820, 0.408]\n");
     EXPECT_CONTAINS(r.out, "Verdict: correct\n");
     // Off in the 2nd significant figure: wrong, however many digits follow.
-    const auto wrong = check({"--key", key.string(), "--item", "rotation-2", "--answer", "[-0.71710678118654752440084436210484903928, 0, -0.5, 0.5]"});
+    const auto wrong = check({"--key", key.string(), "--item", "rotation-1", "--answer", "[0.71710678118654752440084436210484903928, -0.408, -0.408, 0.408]"});
     EXPECT_EQ(wrong.status, 1) << wrong.out;
 }

@@ -185,7 +185,7 @@ AngleRange parse_angles(const Json& object, const std::string& path, bool halved
 DifficultyRange parse_difficulty(const Json& object, const std::string& path) {
     check_keys(object, path,
                {"description", "components", "scalar_max", "perfect_square_norm", "axes", "angles", "rodrigues_angles",
-                "unit_quaternions", "angle_inputs"});
+                "unit_quaternions", "angle_inputs", "caps"});
     DifficultyRange range;
     range.description = text_at(object, "description", path);
     range.components = parse_components(object.at("components"), path + ".components");
@@ -217,6 +217,19 @@ DifficultyRange parse_difficulty(const Json& object, const std::string& path) {
     check_keys(inputs, ipath, {"unit", "special_result"});
     range.angle_inputs.unit_inputs = flag_at(inputs, "unit", ipath);
     range.angle_inputs.special_result = flag_at(inputs, "special_result", ipath);
+
+    const Json& caps = object.at("caps");
+    const std::string cpath = path + ".caps";
+    check_keys(caps, cpath, {"surds", "radicand", "denominator", "mixed_radicand", "mixed_denominator",
+                             "step_radicand", "step_denominator"});
+    constexpr std::int64_t largest_cap = 1'000'000'000;
+    range.caps.surds = static_cast<int>(integer_at(caps, "surds", cpath, 0, 8));
+    range.caps.radicand = integer_at(caps, "radicand", cpath, 1, largest_cap);
+    range.caps.denominator = integer_at(caps, "denominator", cpath, 1, largest_cap);
+    range.caps.mixed_radicand = integer_at(caps, "mixed_radicand", cpath, 1, largest_cap);
+    range.caps.mixed_denominator = integer_at(caps, "mixed_denominator", cpath, 1, largest_cap);
+    range.caps.step_radicand = integer_at(caps, "step_radicand", cpath, 1, largest_cap);
+    range.caps.step_denominator = integer_at(caps, "step_denominator", cpath, 1, largest_cap);
     return range;
 }
 

@@ -59,6 +59,7 @@ set(QTUTOR_CORE_INPUT_SOURCES
 
 set(QTUTOR_CORE_GENERATE_SOURCES
   generate/exercise_generator.cpp
+  generate/exercise_size.cpp
   generate/generator_spec.cpp
   generate/algebra_generators.cpp
   generate/draw_context.cpp

@@ -147,6 +147,11 @@ Quaternion DrawContext::unit_quaternion() {
     return normalized_integer_quaternion();
 }
 
+Quaternion DrawContext::rotation_by_at_most_half_a_turn() {
+    const Quaternion q = unit_quaternion();
+    return q.w.sign() < 0 ? -q : q;
+}
+
 std::int64_t DrawContext::scalar() { return nonzero_integer(m_range.scalar_max); }
 
 int nonzero_count(const Quaternion& q) {

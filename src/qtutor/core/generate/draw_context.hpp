@@ -38,6 +38,9 @@ public:
     Angle angle(const AngleRange& angles, bool halved);
     // An exact unit quaternion with a nonzero vector part, as unit_quaternions says.
     Quaternion unit_quaternion();
+    // The same with w ≥ 0, for a rotation to perform: q and −q turn alike, and
+    // w ≥ 0 turns by at most 180° (340° is really −20°).
+    Quaternion rotation_by_at_most_half_a_turn();
     // A nonzero integer in [−scalar_max, scalar_max].
     std::int64_t scalar();
 

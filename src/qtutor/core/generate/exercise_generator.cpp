@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "qtutor/core/base/errors.hpp"
+#include "qtutor/core/generate/exercise_size.hpp"
 #include "qtutor/core/generate/kind_generators.hpp"
 #include "qtutor/core/kinds/kind_registry.hpp"
 #include "qtutor/core/solve/solve.hpp"
@@ -93,6 +94,8 @@ Problem draw_problem(Kind kind, Difficulty difficulty, const GeneratorSpec& spec
             auto candidate = candidate_of(kind, form, draw);
             if (!candidate) continue;
             require_exact_answer(*candidate);
+            // Worked out in full, as the sheet will print it: too heavy for the level, redraw.
+            if (!within_caps(exercise_size(solve(*candidate)), draw.range().caps)) continue;
             return std::move(*candidate);
         } catch (const OverflowError&) {
             // Numbers too large for exact arithmetic: not an exercise for a sheet; redraw.

@@ -128,6 +128,21 @@ struct AngleInputRange {
     friend bool operator==(const AngleInputRange&, const AngleInputRange&) = default;
 };
 
+// How heavy an exercise of a difficulty may be (exercise_size measures it): a
+// draw beyond any cap is redrawn. "Mixed" components are those with two or more
+// kinds of square root, which get tighter caps: (234 + 29√22 − 59√3)/44 is not medium.
+struct LevelCaps {
+    int surds = 1;                       // distinct square roots in one answer component
+    std::int64_t radicand = 100;         // largest radicand in the answer
+    std::int64_t denominator = 100;      // largest denominator in the answer
+    std::int64_t mixed_radicand = 100;   // the same in a component with two or more kinds of root
+    std::int64_t mixed_denominator = 100;
+    std::int64_t step_radicand = 100;    // the same in the steps
+    std::int64_t step_denominator = 100;
+
+    friend bool operator==(const LevelCaps&, const LevelCaps&) = default;
+};
+
 // Everything the generators draw from at one difficulty.
 struct DifficultyRange {
     std::string description{}; // one line for a sheet's header or --help
@@ -139,6 +154,7 @@ struct DifficultyRange {
     AngleRange rodrigues_angles; // rodrigues (used whole: sin θ, cos θ)
     UnitQuaternionRange unit_quaternions;
     AngleInputRange angle_inputs;
+    LevelCaps caps;
 
     friend bool operator==(const DifficultyRange&, const DifficultyRange&) = default;
 };

@@ -58,7 +58,7 @@ std::optional<Problem> rotate_candidate(Kind kind, OperandForm form, DrawContext
         p.axis = axis;
         p.angle = draw.angle(draw.range().angles, true);
     } else {
-        const Quaternion q = draw.unit_quaternion();
+        const Quaternion q = draw.rotation_by_at_most_half_a_turn();
         axis = q.vector();
         p.quaternions = {q};
     }
@@ -71,7 +71,7 @@ std::optional<Problem> rotate_candidate(Kind kind, OperandForm form, DrawContext
 std::optional<Problem> matrix_candidate(Kind kind, OperandForm, DrawContext& draw) {
     Problem p;
     p.kind = kind;
-    p.quaternions = {draw.unit_quaternion()};
+    p.quaternions = {draw.rotation_by_at_most_half_a_turn()};
     return p;
 }
 
