@@ -1,9 +1,11 @@
 // `qtutor check` as a student or teacher runs it: the real binary on keys that
 // `qtutor sheet` wrote and on small keys written by hand.
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -310,4 +312,52 @@ TEST(CheckCommand, ALongDecimalIsReadExactlyAndShownAsTyped) {
     // Off in the 2nd significant figure: wrong, however many digits follow.
     const auto wrong = check({"--key", key.string(), "--item", "rotation-1", "--answer", "[0.71710678118654752440084436210484903928, -0.408, -0.408, 0.408]"});
     EXPECT_EQ(wrong.status, 1) << wrong.out;
+}
+
+// A teacher's own rules for the whole sheet (--significant-figures, --angle-tolerance):
+// every item of the key carries them, the worksheet states them, and check judges by them.
+TEST(CheckCommand, TheSheetsOwnToleranceIsInEveryItemOnTheWorksheetAndInTheVerdicts) {
+    const fs::path folder = fresh_folder("check-sheet-rules");
+    const std::vector<std::string> sheet_args{"--sections", "length,angle", "--count", "1", "--seed", "5"};
+    std::vector<std::string> strict = sheet_args;
+    strict.insert(strict.end(), {"--significant-figures", "5", "--angle-tolerance", "0.5"});
+    const fs::path key = make_key(folder / "strict", strict);
+    const fs::path usual = make_key(folder / "usual", sheet_args);
+    for (const auto& item : json::parse(read_text(key))["variants"][0]["items"]) {
+        EXPECT_EQ(item["check"]["tolerance"]["significant_figures"], 5) << item["id"];
+        if (item["kind"] == "angle") {
+            EXPECT_EQ(item["check"]["tolerance"]["degrees"], 0.5) << item["id"];
+        }
+    }
+    // The length √N to 3 and to 5 significant figures.
+    const json length = key_item(key, "norm-1");
+    const double value = length["answer"]["value"].get<double>();
+    ASSERT_NE(fmt::format("{:.3g}", value), fmt::format("{:.5g}", value)) << "a length that is not a short decimal";
+    EXPECT_EQ(check({"--key", usual.string(), "--item", "norm-1", "--answer", fmt::format("{:.3g}", value)}).status, 0);
+    const auto three = check({"--key", key.string(), "--item", "norm-1", "--answer", fmt::format("{:.3g}", value)});
+    EXPECT_EQ(three.status, 1) << three.out;
+    EXPECT_CONTAINS(three.out, "significant figures");
+    EXPECT_EQ(check({"--key", key.string(), "--item", "norm-1", "--answer", fmt::format("{:.5g}", value)}).status, 0);
+    // An angle 0.3° off: right within 0.5°, wrong within the usual 0.1°.
+    const double degrees = key_item(key, "angle-1")["answer"]["value"].get<double>() + 0.3;
+    const std::string off = fmt::format("{:.2f}", degrees);
+    EXPECT_EQ(check({"--key", key.string(), "--item", "angle-1", "--answer", off}).status, 0) << off;
+    EXPECT_EQ(check({"--key", usual.string(), "--item", "angle-1", "--answer", off}).status, 1) << off;
+    // The worksheet says so.
+    const auto r = run_process(QTUTOR_BINARY, [&] {
+        std::vector<std::string> args{"sheet", "--formats", "md", "--quiet", "--out", (folder / "md").string()};
+        args.insert(args.end(), strict.begin(), strict.end());
+        return args;
+    }());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string worksheet = read_text(folder / "md" / "worksheet.md");
+    EXPECT_CONTAINS(worksheet, "decimals to 5 significant figures");
+    EXPECT_CONTAINS(worksheet, "within 0.5 of a degree");
+    // Out of range: one line, exit 2, nothing written.
+    for (const auto& [option, bad] : {std::pair{"--significant-figures", "0"}, std::pair{"--angle-tolerance", "6"}}) {
+        const auto refused = run_process(QTUTOR_BINARY, {"sheet", "--formats", "json", "--out", (folder / "bad").string(), option, bad});
+        EXPECT_EQ(refused.status, 2) << option;
+        EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+        EXPECT_FALSE(fs::exists(folder / "bad")) << option;
+    }
 }

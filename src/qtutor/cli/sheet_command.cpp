@@ -105,6 +105,13 @@ void setup_sheet(CLI::App& app, int* status) {
     sheet->add_option("--pdf-timeout", options->pdf_timeout, "Seconds pdflatex may take for one PDF before it is stopped")
         ->check(CLI::Range(1, 3600))
         ->capture_default_str();
+    sheet->add_option("--significant-figures", options->significant_figures,
+                      "Decimal answers count when right to this many significant figures (the keys and worksheets say so)")
+        ->check(CLI::Range(1, max_significant_figures))
+        ->capture_default_str();
+    sheet->add_option("--angle-tolerance", options->angle_tolerance, "Degrees an angle answer may be off by")
+        ->check(CLI::Range(0.001, max_angle_tolerance_degrees))
+        ->capture_default_str();
     sheet->add_flag("--force", options->force, "Replace the set an earlier run wrote to --out, and files in the way");
     sheet->add_flag("--rationalize", options->rationalize, "Write 1/√7 as √7/7 in the answer keys");
     sheet->add_flag("--no-pictures", options->no_pictures,
@@ -155,6 +162,8 @@ int run_sheet(const SheetOptions& options) {
     job.points = parse_points(options.points, generator_spec());
     job.header.pictures = !options.no_pictures;
     job.header.exam = options.exam;
+    job.header.rules.significant_figures = options.significant_figures;
+    job.header.rules.angle_degrees = options.angle_tolerance;
     job.print.rationalize = options.rationalize;
 
     StagedSink sink(options.out, options.force, options.students);

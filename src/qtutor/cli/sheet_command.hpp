@@ -24,6 +24,8 @@ struct SheetOptions {
     std::string students; // roster CSV; empty for one anonymous sheet
     Encoding encoding = Encoding::Utf8; // of the roster
     int pdf_timeout = 60; // seconds pdflatex may take for one PDF
+    int significant_figures = 3;   // how decimal answers are judged (CheckPolicy)
+    double angle_tolerance = 0.1;  // degrees
     std::vector<std::string> formats{"md", "tex", "json"};
     std::string out = "sheet";
     std::string templates; // folder of templates overriding the built-in ones

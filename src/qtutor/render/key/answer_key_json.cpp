@@ -33,8 +33,8 @@ std::vector<std::string_view> operand_names(const Problem& problem) {
     return forms.front();
 }
 
-json check(const Solution& solution) {
-    const CheckPolicy policy = answer_key_policy(solution);
+json check(const Solution& solution, const CheckPolicy& rules) {
+    const CheckPolicy policy = answer_key_policy(solution, rules);
     const AnswerShape shape = solution.answer.shape;
     json tolerance{{"significant_figures", policy.significant_figures}};
     if (shape == AnswerShape::Angle) tolerance["degrees"] = policy.angle_degrees;
@@ -53,10 +53,10 @@ json student_json(const SheetVariant& variant) {
 
 } // namespace
 
-CheckPolicy answer_key_policy(const Solution& solution) {
-    // The kind's default: 3 significant figures (of the largest component for a
-    // quaternion, vector or matrix), ±0.1° for angles, −q for the kinds whose answer is a rotation.
-    return default_check_policy(solution.problem.kind);
+CheckPolicy answer_key_policy(const Solution& solution, const CheckPolicy& rules) {
+    CheckPolicy policy = rules;
+    policy.accept_negated = default_check_policy(solution.problem.kind).accept_negated;
+    return policy;
 }
 
 std::vector<std::string> solve_operands(const Problem& problem) {
@@ -79,7 +79,7 @@ std::vector<std::string> solve_operands(const Problem& problem) {
     return out;
 }
 
-json answer_key_item(const SolvedExercise& item, int number, const PrintOptions& options) {
+json answer_key_item(const SolvedExercise& item, int number, const PrintOptions& options, const CheckPolicy& rules) {
     const Exercise& exercise = item.exercise;
     // Its members are moved into the item, not copied: the steps are most of a key.
     json solution = solution_json(item.solution, options);
@@ -103,12 +103,12 @@ json answer_key_item(const SolvedExercise& item, int number, const PrintOptions&
     out["answer"] = std::move(solution.at("answer"));
     out["steps"] = std::move(solution.at("steps"));
     out["notes"] = std::move(solution.at("notes"));
-    out["check"] = check(item.solution);
+    out["check"] = check(item.solution, rules);
     return out;
 }
 
 AnswerKeyWriter::AnswerKeyWriter(std::ostream& out, const SheetInfo& info, const PrintOptions& options)
-    : m_out(out), m_options(options) {
+    : m_out(out), m_options(options), m_rules(info.header.rules) {
     // Written field by field, in this order, so that the variants can follow one by one.
     const std::vector<std::pair<std::string, json>> fields{
         {"schema", "qtutor-answer-key"},
@@ -139,7 +139,7 @@ void AnswerKeyWriter::add(const SheetVariant& variant) {
             ", \"items\": [";
     int number = 0;
     for (const auto& item : variant.items) {
-        text += (number == 0 ? "\n      " : ",\n      ") + dump(answer_key_item(item, number + 1, m_options));
+        text += (number == 0 ? "\n      " : ",\n      ") + dump(answer_key_item(item, number + 1, m_options, m_rules));
         ++number;
     }
     text += number == 0 ? "]}" : "\n    ]}";

@@ -43,6 +43,7 @@ public:
 private:
     std::ostream& m_out;
     PrintOptions m_options;
+    CheckPolicy m_rules;
     bool m_first = true;
     bool m_finished = false;
 };
@@ -52,13 +53,13 @@ private:
 // problem), prompt in three syntaxes, solution_json's answer, steps and notes,
 // and what a checker needs ("check": shape, components, tolerance,
 // accept_negated). Throws std::logic_error like solution_json.
-nlohmann::json answer_key_item(const SolvedExercise& item, int number, const PrintOptions& options = {});
+nlohmann::json answer_key_item(const SolvedExercise& item, int number, const PrintOptions& options = {},
+                               const CheckPolicy& rules = {});
 
-// How the key's item for this solution wants answers checked (its "check"):
-// 3 significant figures; an absolute tolerance when an answer value is
-// approximate (0.05° for angles, 0.001 otherwise); −q accepted for the
-// rotation and exp kinds.
-CheckPolicy answer_key_policy(const Solution& solution);
+// How the key's item for this solution wants answers checked (its "check"): the
+// sheet's rules (by default 3 significant figures, ±0.1° for angles), with −q
+// accepted for the kinds whose answer is a rotation.
+CheckPolicy answer_key_policy(const Solution& solution, const CheckPolicy& rules = {});
 
 // The operands of the problem as ASCII texts in the order of its kind's usage
 // string (rotate: Q VECTOR or AXIS ANGLE VECTOR, whichever the problem has),

@@ -9,7 +9,6 @@ namespace {
 constexpr std::int64_t max_points = 1000;
 constexpr std::int64_t max_number = 1'000'000;
 constexpr double max_absolute_tolerance = 1.0;
-constexpr double max_angle_degrees = 5.0;
 
 // check.tolerance.NAME when the key has it: a number above 0 and at most `max`.
 std::optional<double> optional_tolerance(const ItemFields& f, const json& tolerance, const std::string& name, double max) {
@@ -69,11 +68,11 @@ KeyItem read_item_fields(const ItemFields& f, json& item, json& stored_answer) {
         f.fail("check.components", fmt::format("{} does not fit the shape {} ({})", components, answer_shape_name(shape),
                                                answer_value_count(shape)));
     }
-    k.policy.significant_figures = static_cast<int>(f.integer("check.tolerance.significant_figures", 1, 17));
+    k.policy.significant_figures = static_cast<int>(f.integer("check.tolerance.significant_figures", 1, max_significant_figures));
     const json& tolerance = f.field("check.tolerance");
     if (const auto a = optional_tolerance(f, tolerance, "absolute", max_absolute_tolerance)) k.policy.absolute_tolerance = *a;
     // A key written before angles had their own tolerance has none: the default then.
-    if (const auto d = optional_tolerance(f, tolerance, "degrees", max_angle_degrees)) k.policy.angle_degrees = *d;
+    if (const auto d = optional_tolerance(f, tolerance, "degrees", max_angle_tolerance_degrees)) k.policy.angle_degrees = *d;
     // The checker takes it from the kind, as it re-derives the answer from the operands:
     // a key that says otherwise was edited by hand.
     k.policy.accept_negated = f.boolean("check.accept_negated");

@@ -363,7 +363,7 @@ void MoodleXmlWriter::add(const SheetVariant& variant) {
             if (!variant.student->name.empty()) who += " " + variant.student->name;
             name = cut_utf8(xml_valid_text(who), max_name_bytes - name.size() - 2) + ": " + name;
         }
-        const CheckPolicy policy = answer_key_policy(solution);
+        const CheckPolicy policy = answer_key_policy(solution, m_header.rules);
         const AnswerShape shape = solution.answer.shape;
         const bool numerical = answer_value_count(shape) == 1;
 

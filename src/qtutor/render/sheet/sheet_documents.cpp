@@ -233,8 +233,8 @@ json variant_data(const SheetHeader& header, const SheetVariant& variant, Docume
     out["total_points"] = total;
     out["total_points_word"] = points_word(total);
     out["answer_key"] = document == Document::AnswerKey;
-    // How to answer, from the numbers the checker uses (every kind's default has them).
-    out["answering"] = answering_policy(CheckPolicy{});
+    // How to answer, from the numbers the checker uses: the sheet's rules, which every item's key carries.
+    out["answering"] = answering_policy(header.rules);
     const bool exam_worksheet = header.exam && document == Document::Worksheet;
     out["exam_instructions"] = exam_worksheet ? json(std::string(phrase("sheet.exam_instructions"))) : json(nullptr);
     out["sections"] = sections_data(variant, document, format, !exam_worksheet, options);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "qtutor/core/check/answer_checker.hpp"
 #include "qtutor/core/generate/solved_exercises.hpp"
 #include "qtutor/core/model/student.hpp"
 #include "qtutor/render/print/expr_printer.hpp"
@@ -23,6 +24,10 @@ struct SheetHeader {
     // An exam: worksheets print no section rules (the formulas) but the exam's
     // instructions, the phrase sheet.exam_instructions of content/phrases.json.
     bool exam = false;
+    // How answers to every item are judged: the significant figures and the angle
+    // tolerance the worksheets state and the keys carry (--significant-figures,
+    // --angle-tolerance); whether −q counts is each kind's own (answer_key_policy).
+    CheckPolicy rules{};
 };
 
 // One student's version of the sheet (or the only one, without a roster).
