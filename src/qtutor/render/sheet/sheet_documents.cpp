@@ -262,45 +262,54 @@ std::string render_answer_key(const SheetHeader& header, const SheetVariant& var
                             variant_data(header, variant, Document::AnswerKey, format, options), escape_for(format));
 }
 
+ClassKey::ClassKey(DocumentFormat format, const PrintOptions& options) : m_format(format), m_options(options) {
+    if (format == DocumentFormat::Html) throw std::invalid_argument("ClassKey: no HTML class key");
+}
+
+void ClassKey::add(const SheetVariant& variant) {
+    json entry;
+    entry["has_student"] = variant.student.has_value();
+    if (variant.student) {
+        entry["student_id"] = text_or_null(variant.student->id);
+        entry["student_name"] = text_or_null(variant.student->name);
+    }
+    entry["seed"] = std::to_string(variant.seed);
+    int total = 0;
+    json items = json::array();
+    for (const SolvedExercise& item : variant.items) {
+        total += item.points;
+        const Expr answer = answer_expression(item.solution.answer, m_options);
+        std::string text = print(answer, Syntax::Unicode, m_options);
+        // In a Markdown table a | ends the cell, even in a code span.
+        for (std::size_t bar = text.find('|'); bar != std::string::npos; bar = text.find('|', bar + 2)) {
+            text.insert(bar, "\\");
+        }
+        items.push_back({{"number", static_cast<int>(items.size()) + 1},
+                         {"id", item.exercise.id},
+                         {"kind", std::string(kind_info(item.exercise.problem.kind).name)},
+                         {"points", item.points},
+                         {"points_word", points_word(item.points)},
+                         {"answer_text", text},
+                         {"answer", math(answer, m_format, m_options)}});
+    }
+    entry["total_points"] = total;
+    entry["total_points_word"] = points_word(total);
+    entry["items"] = std::move(items);
+    m_variants.push_back(std::move(entry));
+}
+
+std::string ClassKey::render(const SheetHeader& header, const TemplateSet& templates) const {
+    json data = header_data(header);
+    data["variant_count"] = m_variants.size();
+    data["variants"] = m_variants;
+    return templates.render(template_name(m_format, "class-key"), data, escape_for(m_format));
+}
+
 std::string render_class_key(const SheetHeader& header, const std::vector<SheetVariant>& variants,
                              DocumentFormat format, const TemplateSet& templates, const PrintOptions& options) {
-    if (format == DocumentFormat::Html) throw std::invalid_argument("render_class_key: no HTML class key");
-    json data = header_data(header);
-    data["variant_count"] = variants.size();
-    json list = json::array();
-    for (const SheetVariant& variant : variants) {
-        json entry;
-        entry["has_student"] = variant.student.has_value();
-        if (variant.student) {
-            entry["student_id"] = text_or_null(variant.student->id);
-            entry["student_name"] = text_or_null(variant.student->name);
-        }
-        entry["seed"] = std::to_string(variant.seed);
-        int total = 0;
-        json items = json::array();
-        for (const SolvedExercise& item : variant.items) {
-            total += item.points;
-            const Expr answer = answer_expression(item.solution.answer, options);
-            std::string text = print(answer, Syntax::Unicode, options);
-            // In a Markdown table a | ends the cell, even in a code span.
-            for (std::size_t bar = text.find('|'); bar != std::string::npos; bar = text.find('|', bar + 2)) {
-                text.insert(bar, "\\");
-            }
-            items.push_back({{"number", static_cast<int>(items.size()) + 1},
-                             {"id", item.exercise.id},
-                             {"kind", std::string(kind_info(item.exercise.problem.kind).name)},
-                             {"points", item.points},
-                             {"points_word", points_word(item.points)},
-                             {"answer_text", text},
-                             {"answer", math(answer, format, options)}});
-        }
-        entry["total_points"] = total;
-        entry["total_points_word"] = points_word(total);
-        entry["items"] = std::move(items);
-        list.push_back(std::move(entry));
-    }
-    data["variants"] = std::move(list);
-    return templates.render(template_name(format, "class-key"), data, escape_for(format));
+    ClassKey key(format, options);
+    for (const SheetVariant& variant : variants) key.add(variant);
+    return key.render(header, templates);
 }
 
 } // namespace qtutor

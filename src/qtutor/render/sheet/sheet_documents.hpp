@@ -58,7 +58,24 @@ std::string render_answer_key(const SheetHeader& header, const SheetVariant& var
 // The class key (md/ or tex/class-key.mustache): answers only, for marking
 // paper sheets; a section per variant, one line per exercise with its number,
 // id, points and final answer (Markdown: the Unicode text of answer-key.json's
-// answer.text). Throws like render_worksheet; std::invalid_argument for Html.
+// answer.text). Made a variant at a time: it keeps each variant's answers as the
+// template's data (a few lines of text), not the variant, so a large roster costs
+// little more than the file it writes.
+class ClassKey {
+public:
+    // Throws std::invalid_argument for Html (there is no HTML class key).
+    ClassKey(DocumentFormat format, const PrintOptions& options = {});
+    void add(const SheetVariant& variant);
+    // The whole document. Throws like render_worksheet.
+    std::string render(const SheetHeader& header, const TemplateSet& templates) const;
+
+private:
+    DocumentFormat m_format;
+    PrintOptions m_options;
+    nlohmann::json m_variants = nlohmann::json::array();
+};
+
+// The class key of these variants at once (ClassKey, for a few variants).
 std::string render_class_key(const SheetHeader& header, const std::vector<SheetVariant>& variants,
                              DocumentFormat format, const TemplateSet& templates, const PrintOptions& options = {});
 

@@ -169,35 +169,27 @@ std::unique_ptr<ClassFile> start_joined_pdfs(const Job& job, const FormatRow& ro
     return std::make_unique<JoinedPdfs<document>>(job, row.files[0]);
 }
 
-// The class key: every variant's final answers, for marking; keeps the variants
-// (without their steps) until the end. Pdf compiles its LaTeX, once.
+// The class key: every variant's final answers, for marking. Pdf compiles its LaTeX, once.
 template <DocumentFormat format>
-class ClassKey final : public ClassFile {
+class ClassKeyFile final : public ClassFile {
 public:
-    ClassKey(const SheetJobOptions& options, std::string_view file) : m_options(options), m_file(file) {}
-    void add(const SheetVariant& variant) override {
-        SheetVariant answers = variant;
-        for (SolvedExercise& item : answers.items) {
-            item.solution.steps.clear();
-            item.solution.notes.clear();
-        }
-        m_variants.push_back(std::move(answers));
-    }
+    ClassKeyFile(const SheetJobOptions& options, std::string_view file)
+        : m_options(options), m_file(file), m_key(format, options.print) {}
+    void add(const SheetVariant& variant) override { m_key.add(variant); }
     void finish(SheetSink& sink) override {
-        const SheetJobOptions& o = m_options;
-        const std::string text = render_class_key(o.header, m_variants, format, o.templates, o.print);
-        sink.write(m_file, format == DocumentFormat::Latex ? o.compile_pdf(text, m_file) : text);
+        const std::string text = m_key.render(m_options.header, m_options.templates);
+        sink.write(m_file, format == DocumentFormat::Latex ? m_options.compile_pdf(text, m_file) : text);
     }
 
 private:
     const SheetJobOptions& m_options;
     std::string_view m_file;
-    std::vector<SheetVariant> m_variants;
+    ClassKey m_key;
 };
 
 template <DocumentFormat format>
 std::unique_ptr<ClassFile> start_class_key(const Job& job, const FormatRow& row, SheetSink&) {
-    return std::make_unique<ClassKey<format>>(job.options, row.files[0]);
+    return std::make_unique<ClassKeyFile<format>>(job.options, row.files[0]);
 }
 
 // One row per format and scope, in the order the files are listed, written and finished.
