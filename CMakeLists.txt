@@ -52,6 +52,20 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
+# The WebAssembly module inside the native program, for `qtutor sheet --formats practice`
+# (web-module/CMakeLists.txt): on where em++ is found, except under the sanitizers
+# (their presets turn it off: the module would cost their CI minutes and test nothing new).
+if(NOT EMSCRIPTEN)
+  find_program(QTUTOR_EMXX_FOUND em++)
+  if(QTUTOR_EMXX_FOUND AND NOT QTUTOR_SANITIZE AND NOT QTUTOR_SANITIZE_THREAD)
+    set(web_module_default ON)
+  else()
+    set(web_module_default OFF)
+  endif()
+  option(QTUTOR_WEB_MODULE "Build the WebAssembly module (scripts/build-wasm) into qtutor, for practice pages"
+         ${web_module_default})
+endif()
+
 # Under emscripten's toolchain (the wasm preset) only the WebAssembly module is built.
 if(EMSCRIPTEN)
   include(wasm)
@@ -79,6 +93,7 @@ target_include_directories(qtutor_version INTERFACE "${PROJECT_BINARY_DIR}/gener
 add_subdirectory(content)
 add_subdirectory(templates)
 add_subdirectory(katex)
+add_subdirectory(web-module)
 add_subdirectory(src/qtutor/core)
 add_subdirectory(src/qtutor/catalog)
 add_subdirectory(src/qtutor/render)
