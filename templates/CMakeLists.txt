@@ -2,6 +2,9 @@
 # `qtutor sheet` runs from anywhere; `--templates DIR` overrides them file by file.
 set(QTUTOR_TEMPLATE_FILES
   html/answer-key.mustache
+  html/practice-script.mustache
+  html/practice-style.mustache
+  html/practice.mustache
   html/script.mustache
   html/style.mustache
   html/worksheet.mustache

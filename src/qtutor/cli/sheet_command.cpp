@@ -97,7 +97,8 @@ void setup_sheet(CLI::App& app, int* status) {
         ->delimiter(',');
     sheet->add_option("--students", options->students, "Roster CSV with columns id,name: one variant per student");
     add_encoding_option(*sheet, options->encoding, "the roster");
-    sheet->add_option("--formats", options->formats, "Output formats: md, tex, pdf, json, html, moodle")
+    sheet->add_option("--formats", options->formats, "Output formats: md, tex, pdf, json, html, moodle, practice (practice.html: answer boxes checked "
+                      "in the browser, hints, offline)")
         ->delimiter(',')
         ->capture_default_str();
     sheet->add_option("--out", options->out, "Output folder")->capture_default_str();

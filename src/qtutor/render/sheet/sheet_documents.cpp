@@ -24,6 +24,9 @@
 #include "qtutor/render/solution/prompt_renderer.hpp"
 #include "qtutor/render/key/policy_text.hpp"
 #include "qtutor/render/picture/sheet_pictures.hpp"
+#include "qtutor/render/key/answer_key_json.hpp"
+#include "qtutor/core/base/errors.hpp"
+#include "qtutor/web_module/web_module.hpp"
 
 namespace qtutor {
 
@@ -248,7 +251,47 @@ json variant_data(const SheetHeader& header, const SheetVariant& variant, Docume
     return out;
 }
 
+// JSON to inline in <script type="application/json">: every < (only ever inside a
+// string) as \u003c, so that no "</script" or "<!--" can end or change the element.
+std::string script_json(const json& value) {
+    const std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        if (c == '<') {
+            out += "\\u003c";
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
 } // namespace
+
+const char* const practice_pages_unavailable =
+    "this qtutor was built without the WebAssembly module; install emscripten (scripts/install-deps --tests) and rebuild";
+
+bool practice_pages_available() { return !web_module::script().empty(); }
+
+std::string render_practice_page(const SheetHeader& header, const SheetVariant& variant, const TemplateSet& templates,
+                                 const PrintOptions& options) {
+    if (!practice_pages_available()) throw Error(practice_pages_unavailable);
+    json data = variant_data(header, variant, Document::Worksheet, DocumentFormat::Html, options);
+    // Each exercise's item of the JSON key, as the key writes it (the same numbers).
+    int number = 0;
+    for (json& section : data["sections"]) {
+        for (json& item : section["items"]) {
+            item["item_json"] = script_json(answer_key_item(variant.items.at(static_cast<std::size_t>(number)), number + 1, options));
+            ++number;
+        }
+    }
+    // The page's progress in localStorage, one entry per sheet and variant.
+    data["storage_key"] = "qtutor-practice:" + header.title + ":" + (variant.student ? variant.student->id : "") + ":" +
+                          std::to_string(variant.seed);
+    data["web_module_script"] = std::string(web_module::script());
+    return templates.render("html/practice.mustache", data, escape_for(DocumentFormat::Html));
+}
 
 std::string render_worksheet(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
                              const TemplateSet& templates, const PrintOptions& options) {

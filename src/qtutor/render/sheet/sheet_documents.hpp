@@ -57,6 +57,25 @@ std::string render_answer_key(const SheetHeader& header, const SheetVariant& var
 std::string render_class_key(const SheetHeader& header, const std::vector<SheetVariant>& variants,
                              DocumentFormat format, const TemplateSet& templates, const PrintOptions& options = {});
 
+// The practice page of a variant (html/practice.mustache): the worksheet's
+// exercises, each an <article data-id="ITEM"> with an answer box, a live "Read as"
+// preview, Check (the verdict, score and mistake of `qtutor check`), Hint (the steps
+// of `qtutor solve` one at a time) and Show solution, worked in the page by the
+// WebAssembly module, which the page carries inline with KaTeX and each item of
+// the JSON key (the answers are in the page: it is for practice). Progress is kept
+// in the browser's localStorage under the variant's storage key. Throws qtutor::Error
+// when the program was built without the module (practice_pages_available()),
+// and like render_worksheet.
+std::string render_practice_page(const SheetHeader& header, const SheetVariant& variant, const TemplateSet& templates,
+                                 const PrintOptions& options = {});
+
+// Whether this program can write practice pages: it was built with the
+// WebAssembly module (QTUTOR_WEB_MODULE).
+bool practice_pages_available();
+
+// The one line that refuses practice pages in a program built without the module.
+extern const char* const practice_pages_unavailable;
+
 // The name of the section group an item belongs to: the exercise's section
 // slug, or the section of its kind when the exercise names none.
 std::string item_section(const Exercise& exercise);

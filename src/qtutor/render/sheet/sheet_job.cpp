@@ -30,7 +30,7 @@ namespace {
 
 // Where a row's files go.
 enum class Scope {
-    PerVariant, // two in each variant's folder: the worksheet and the answer key
+    PerVariant, // in each variant's folder: the worksheet and the answer key, or one page
     PerClass,   // one for the whole class
     PerRoster,  // one for the class, only with a roster (without one, the variant's own is it)
 };
@@ -82,9 +82,9 @@ struct FormatRow {
     SheetFormat format;
     std::string_view name; // as --formats names it
     Scope scope;
-    std::array<std::string_view, 2> files; // per variant: worksheet, answer key; else the one file
+    std::array<std::string_view, 2> files; // per variant: worksheet, answer key (or one file, then ""); else the one file
     Lane lane;
-    std::optional<DocumentFormat> document; // per variant: what the files are made from
+    std::optional<DocumentFormat> document; // per variant: what the files are made from (none: the row renders its own)
     bool linked_pictures;    // the answer key links its pictures as SVG files beside it
     WriteVariant write;      // per variant
     StartClassFile start;    // per class or roster
@@ -116,6 +116,13 @@ void write_compiled(const Job& job, const FormatRow& row, const SheetVariant&, c
         sink.write(folder / row.files[i], pdf);
         if (job.compiled) job.compiled->documents[i].push_back(std::move(pdf));
     }
+}
+
+// The practice page: rendered here, from the variant (no shared document).
+void write_practice(const Job& job, const FormatRow& row, const SheetVariant& variant, const Documents&,
+                    const fs::path& folder, SheetSink& sink) {
+    const SheetJobOptions& o = job.options;
+    sink.write(folder / row.files[0], render_practice_page(o.header, variant, o.templates, o.print));
 }
 
 // A class file that a writer streams a variant at a time: the JSON key, the Moodle bank.
@@ -201,7 +208,7 @@ std::unique_ptr<ClassFile> start_class_key(const Job& job, const FormatRow& row,
 }
 
 // One row per format and scope, in the order the files are listed, written and finished.
-constexpr std::array<FormatRow, 10> format_rows{{
+constexpr std::array<FormatRow, 11> format_rows{{
     // format, name, scope, files, lane, document, linked pictures, write (per variant), start (per class)
     {SheetFormat::Markdown, "md", Scope::PerVariant, {"worksheet.md", "answer-key.md"}, Lane::caller,
      DocumentFormat::Markdown, true, write_text, nullptr},
@@ -215,6 +222,8 @@ constexpr std::array<FormatRow, 10> format_rows{{
      DocumentFormat::Html, false, write_text, nullptr},
     {SheetFormat::Moodle, "moodle", Scope::PerClass, {"moodle.xml", ""}, Lane::streams, std::nullopt, false,
      nullptr, start_moodle_bank},
+    {SheetFormat::Practice, "practice", Scope::PerVariant, {"practice.html", ""}, Lane::caller, std::nullopt, false,
+     write_practice, nullptr},
     {SheetFormat::Pdf, "pdf", Scope::PerRoster, {"worksheets.pdf", ""}, Lane::caller, std::nullopt, false,
      nullptr, start_joined_pdfs<0>},
     {SheetFormat::Pdf, "pdf", Scope::PerRoster, {"answer-keys.pdf", ""}, Lane::caller, std::nullopt, false,
@@ -226,7 +235,7 @@ constexpr std::array<FormatRow, 10> format_rows{{
 }};
 
 constexpr bool every_format_has_a_row() {
-    for (int f = 0; f <= static_cast<int>(SheetFormat::Moodle); ++f) {
+    for (int f = 0; f <= static_cast<int>(SheetFormat::Practice); ++f) {
         if (std::none_of(format_rows.begin(), format_rows.end(),
                          [f](const FormatRow& row) { return static_cast<int>(row.format) == f; })) {
             return false;
@@ -236,15 +245,16 @@ constexpr bool every_format_has_a_row() {
 }
 static_assert(every_format_has_a_row(), "every SheetFormat needs a row in format_rows");
 
-// A per-variant row writes files made from a document, a class row starts its
-// file. A document is rendered once a variant, so the rows made from it share a lane.
+// A per-variant row writes files (made from a document, or its own), a class row
+// starts its file. A document is rendered once a variant, so the rows made from it
+// share a lane; a row without one renders on the calling thread.
 constexpr bool rows_are_well_formed() {
     for (const FormatRow& a : format_rows) {
-        const bool variant_row = a.write != nullptr && a.start == nullptr && a.document.has_value();
+        const bool variant_row = a.write != nullptr && a.start == nullptr && (a.document.has_value() || a.lane == Lane::caller);
         const bool class_row = a.write == nullptr && a.start != nullptr && !a.document.has_value();
         if (a.scope == Scope::PerVariant ? !variant_row : !class_row) return false;
         for (const FormatRow& b : format_rows) {
-            if (a.scope == Scope::PerVariant && b.scope == Scope::PerVariant && a.document == b.document &&
+            if (a.scope == Scope::PerVariant && b.scope == Scope::PerVariant && a.document && a.document == b.document &&
                 a.lane != b.lane) {
                 return false;
             }
@@ -306,6 +316,7 @@ void run_lane(Lane lane, const Job& job, const SheetVariant& variant, const std:
             run.file->add(variant);
             continue;
         }
+        if (!run.row->document) continue;
         auto& slot = documents[static_cast<std::size_t>(*run.row->document)];
         if (!slot) slot = render_documents(job.options, variant, *run.row->document);
     }
@@ -332,6 +343,10 @@ void make_variant(const Job& job, const VariantPlan& plan, const SheetVariant& v
     for (const RowRun& run : runs) {
         const FormatRow& row = *run.row;
         if (row.scope != Scope::PerVariant) continue;
+        if (!row.document) {
+            row.write(job, row, variant, Documents{}, plan.folder, sink);
+            continue;
+        }
         auto& slot = documents[static_cast<std::size_t>(*row.document)];
         if (row.lane == Lane::caller) {
             if (!slot) slot = render_documents(job.options, variant, *row.document);
@@ -368,6 +383,10 @@ std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOpti
     if (options.formats.contains(SheetFormat::Pdf) && (!options.compile_pdf || (!roster.empty() && !options.join_pdfs))) {
         throw std::invalid_argument("run_sheet_job: pdf needs compile_pdf, and with a roster join_pdfs");
     }
+    // Before any work: nothing is written when practice pages cannot be.
+    if (options.formats.contains(SheetFormat::Practice) && !practice_pages_available()) {
+        throw Error(practice_pages_unavailable);
+    }
     const GeneratorSpec& spec = generator_spec();
     if (options.formats.contains(SheetFormat::Moodle)) {
         if (const auto kind_points = unsplittable_points(options.points, options.sections, spec)) {
@@ -402,7 +421,9 @@ std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOpti
         std::vector<fs::path> files;
         for (const RowRun& run : runs) {
             if (run.row->scope == Scope::PerVariant) {
-                for (const std::string_view file : run.row->files) files.push_back(plan.folder / file);
+                for (const std::string_view file : run.row->files) {
+                    if (!file.empty()) files.push_back(plan.folder / file);
+                }
             }
         }
         for (const std::string& picture : job.pictures) files.push_back(plan.folder / picture);

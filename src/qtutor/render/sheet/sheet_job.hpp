@@ -22,9 +22,9 @@
 namespace qtutor {
 
 // The formats a sheet is written in.
-enum class SheetFormat { Markdown, Latex, Pdf, Json, Html, Moodle };
+enum class SheetFormat { Markdown, Latex, Pdf, Json, Html, Moodle, Practice };
 
-// The formats named md, tex, pdf, json, html and moodle (repeats allowed).
+// The formats named md, tex, pdf, json, html, moodle and practice (repeats allowed).
 // Throws qtutor::Error naming an unknown name and listing the known ones.
 std::set<SheetFormat> parse_sheet_formats(const std::vector<std::string>& names);
 
