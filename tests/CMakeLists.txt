@@ -183,5 +183,19 @@ add_test(NAME markdown_tools COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/markdown/
                                      "${QTUTOR_KATEX_JS}")
 set_tests_properties(markdown_tools PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# The practice page in a real browser (Debian's chromium through Selenium and
+# chromedriver, from file://): every exercise of a sheet of every section against
+# `qtutor check` and `qtutor solve`. Only with the module in the program.
+# Debian's python3, which has Debian's python3-selenium (a python3 of pyenv's has not).
+if(QTUTOR_WEB_MODULE)
+  find_program(QTUTOR_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT QTUTOR_DEBIAN_PYTHON)
+    set(QTUTOR_DEBIAN_PYTHON python3)
+  endif()
+  add_test(NAME practice_page_browser
+           COMMAND "${QTUTOR_DEBIAN_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/practice_page_test.py" "$<TARGET_FILE:qtutor>")
+  set_tests_properties(practice_page_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
 # The WebAssembly module against the native program (tests/wasm/CMakeLists.txt).
 add_subdirectory(wasm)

@@ -314,7 +314,9 @@ TEST(SheetDocuments, AnExamWorksheetHasTheInstructionsAndNoRules) {
 
 TEST(TemplateSet, BuiltInTemplatesParseAndAreListed) {
     const TemplateSet templates = TemplateSet::built_in();
-    const std::vector<std::string> expected{"html/answer-key.mustache", "html/script.mustache",     "html/style.mustache",
+    const std::vector<std::string> expected{"html/answer-key.mustache", "html/practice-script.mustache",
+                                            "html/practice-style.mustache", "html/practice.mustache",
+                                            "html/script.mustache",     "html/style.mustache",
                                             "html/worksheet.mustache",  "md/answer-key.mustache",   "md/class-key.mustache",
                                             "md/worksheet.mustache",    "tex/answer-key.mustache",  "tex/class-key.mustache",
                                             "tex/header.mustache",      "tex/preamble.mustache",    "tex/worksheet-body.mustache",

@@ -173,3 +173,43 @@ TEST(SheetJob, FormatNamesComeFromTheTable) {
         EXPECT_EQ(std::string(e.what()), "unknown format 'docx' (use md, tex, pdf, json, html, moodle)");
     }
 }
+
+// The practice page: one file per variant, beside the others, with each exercise's key item
+// (as the JSON key holds it, the same bytes once parsed) and no < inside its JSON blocks.
+TEST(SheetJob, PracticeWritesOnePagePerVariantWithTheKeysItems) {
+    if (!practice_pages_available()) GTEST_SKIP() << practice_pages_unavailable;
+    SheetJobOptions options = options_for({SheetFormat::Practice, SheetFormat::Json}, {"norm", "product"});
+    options.header.title = "A <b>title</b> & </script>";
+    MemorySheetSink sink;
+    const std::size_t count = run_sheet_job(two_students, options, sink);
+    const std::set<std::string> expected{"answer-key.json", "s1/practice.html", "s2/practice.html"};
+    EXPECT_EQ(names_of(sink.files()), expected);
+    EXPECT_EQ(count, expected.size());
+    const nlohmann::json key = nlohmann::json::parse(sink.files().at("answer-key.json"));
+    for (std::size_t v = 0; v < 2; ++v) {
+        const std::string& page = sink.files().at(std::string(v == 0 ? "s1" : "s2") + "/practice.html");
+        EXPECT_EQ(page.find("<b>title"), std::string::npos);
+        EXPECT_NE(page.find("data-storage-key=\"qtutor-practice:A &lt;b&gt;title&lt;/b&gt; &amp; &lt;/script&gt;:s"),
+                  std::string::npos);
+        const std::string open = "<script type=\"application/json\" data-role=\"item\">";
+        std::size_t at = 0;
+        std::size_t items = 0;
+        for (const nlohmann::json& item : key.at("variants")[v].at("items")) {
+            at = page.find(open, at);
+            ASSERT_NE(at, std::string::npos) << item.at("id");
+            const std::size_t start = at + open.size();
+            const std::size_t end = page.find("</script>", start);
+            const std::string text = page.substr(start, end - start);
+            EXPECT_EQ(text.find('<'), std::string::npos);
+            EXPECT_EQ(nlohmann::json::parse(text), item);
+            EXPECT_NE(page.rfind("<article class=\"exercise\" id=\"exercise-" + std::to_string(items + 1) +
+                                     "\" data-id=\"" + item.at("id").get<std::string>() + "\"",
+                                 at),
+                      std::string::npos);
+            at = end;
+            ++items;
+        }
+        EXPECT_EQ(items, 4U);
+        EXPECT_EQ(page.find(open, at), std::string::npos);
+    }
+}
