@@ -53,11 +53,11 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
 # The WebAssembly module inside the native program, for `qtutor sheet --formats practice`
-# (web-module/CMakeLists.txt): on where em++ is found, except under the sanitizers
-# (their presets turn it off: the module would cost their CI minutes and test nothing new).
+# (web-module/CMakeLists.txt): on where em++ is found, except under the sanitizers and
+# the fuzzers (the module would cost their CI minutes and test nothing new there).
 if(NOT EMSCRIPTEN)
   find_program(QTUTOR_EMXX_FOUND em++)
-  if(QTUTOR_EMXX_FOUND AND NOT QTUTOR_SANITIZE AND NOT QTUTOR_SANITIZE_THREAD)
+  if(QTUTOR_EMXX_FOUND AND NOT QTUTOR_SANITIZE AND NOT QTUTOR_SANITIZE_THREAD AND NOT QTUTOR_FUZZ)
     set(web_module_default ON)
   else()
     set(web_module_default OFF)

@@ -211,8 +211,10 @@ def check_with_enter(article, field):
 
 
 def drive(driver, page, items, key_path):
+    started = time.monotonic()
     driver.get("file://" + page)
     wait_ready(driver)
+    print(f"practice.html ({os.path.getsize(page)} bytes) ready in {time.monotonic() - started:.2f} s")
     articles = driver.find_elements(By.CSS_SELECTOR, "article[data-id]")
     if [a.get_attribute("data-id") for a in articles] != [item["id"] for item in items]:
         fail("the page's exercises are not the key's")
