@@ -170,7 +170,7 @@ TEST(SheetJob, FormatNamesComeFromTheTable) {
         (void)parse_sheet_formats({"md", "docx"});
         FAIL() << "no error";
     } catch (const Error& e) {
-        EXPECT_EQ(std::string(e.what()), "unknown format 'docx' (use md, tex, pdf, json, html, moodle)");
+        EXPECT_EQ(std::string(e.what()), "unknown format 'docx' (use md, tex, pdf, json, html, moodle, practice)");
     }
 }
 
