@@ -282,7 +282,8 @@ std::string render_practice_page(const SheetHeader& header, const SheetVariant& 
     int number = 0;
     for (json& section : data["sections"]) {
         for (json& item : section["items"]) {
-            item["item_json"] = script_json(answer_key_item(variant.items.at(static_cast<std::size_t>(number)), number + 1, options));
+            item["item_json"] = script_json(
+                answer_key_item(variant.items.at(static_cast<std::size_t>(number)), number + 1, options, header.rules));
             ++number;
         }
     }
