@@ -19,7 +19,9 @@ namespace {
 
 using Json = nlohmann::json;
 
-constexpr std::array<std::string_view, 9> all_placeholders{"q", "q1", "q2", "a", "b", "real", "v", "axis", "angle"};
+constexpr std::array<std::string_view, 14> all_placeholders{"q",     "q1",    "q2",     "a",     "b",
+                                                             "real",  "v",     "axis",   "angle", "units",
+                                                             "axis1", "angle1", "axis2", "angle2"};
 
 // Kinds whose single drawn quaternion the generators can make perfect-square.
 constexpr std::array<Kind, 3> perfect_square_kinds{Kind::Length, Kind::Normalize, Kind::Inverse};
@@ -185,7 +187,7 @@ AngleRange parse_angles(const Json& object, const std::string& path, bool halved
 DifficultyRange parse_difficulty(const Json& object, const std::string& path) {
     check_keys(object, path,
                {"description", "components", "scalar_max", "perfect_square_norm", "axes", "angles", "rodrigues_angles",
-                "unit_quaternions", "angle_inputs"});
+                "unit_quaternions", "angle_inputs", "units", "compose"});
     DifficultyRange range;
     range.description = text_at(object, "description", path);
     range.components = parse_components(object.at("components"), path + ".components");
@@ -217,6 +219,18 @@ DifficultyRange parse_difficulty(const Json& object, const std::string& path) {
     check_keys(inputs, ipath, {"unit", "special_result"});
     range.angle_inputs.unit_inputs = flag_at(inputs, "unit", ipath);
     range.angle_inputs.special_result = flag_at(inputs, "special_result", ipath);
+
+    const Json& units = object.at("units");
+    const std::string unpath = path + ".units";
+    check_keys(units, unpath, {"factors_min", "factors_max", "negative_percent"});
+    range.units.factors_min = static_cast<int>(integer_at(units, "factors_min", unpath, 2, 12));
+    range.units.factors_max = static_cast<int>(integer_at(units, "factors_max", unpath, range.units.factors_min, 12));
+    range.units.negative_percent = percent_at(units, "negative_percent", unpath);
+
+    const Json& compose = object.at("compose");
+    const std::string cpath = path + ".compose";
+    check_keys(compose, cpath, {"coordinate_axes"});
+    range.compose.coordinate_axes = flag_at(compose, "coordinate_axes", cpath);
     return range;
 }
 
@@ -255,7 +269,7 @@ OperandForm prompt_form(Kind kind, std::string_view prompt, const std::string& p
 SectionSpec parse_section(const Json& object, const std::string& path,
                           std::vector<std::pair<Kind, std::vector<std::string>>>& prompts,
                           std::set<std::string, std::less<>>& slugs) {
-    check_keys(object, path, {"slug", "chapter", "title", "rule", "exercises"});
+    check_keys(object, path, {"slug", "chapter", "title", "rule", "exercises"}, {"optional"});
     SectionSpec section;
     section.slug = text_at(object, "slug", path);
     if (!valid_slug(section.slug) || section.slug == "all") {
@@ -263,6 +277,7 @@ SectionSpec parse_section(const Json& object, const std::string& path,
     }
     if (!slugs.insert(section.slug).second) bad(path + ".slug", "slug \"" + section.slug + "\" appears twice");
     section.chapter = text_at(object, "chapter", path);
+    section.optional = object.contains("optional") && flag_at(object, "optional", path);
     section.title = text_at(object, "title", path);
     const Json& rule = object.at("rule");
     check_keys(rule, path + ".rule", {"text", "latex", "ascii"});
@@ -377,6 +392,11 @@ std::string_view placeholder_of_operand(std::string_view usage_name) {
     if (usage_name == "AXIS") return "axis";
     if (usage_name == "ANGLE") return "angle";
     if (usage_name == "VECTOR") return "v";
+    if (usage_name == "UNITS") return "units";
+    if (usage_name == "AXIS1") return "axis1";
+    if (usage_name == "ANGLE1") return "angle1";
+    if (usage_name == "AXIS2") return "axis2";
+    if (usage_name == "ANGLE2") return "angle2";
     throw std::logic_error("unknown operand name in a usage string: " + std::string(usage_name));
 }
 

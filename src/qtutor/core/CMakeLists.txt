@@ -46,6 +46,8 @@ set(QTUTOR_CORE_SOLVE_SOURCES
   solve/rotate_vector.cpp
   solve/rotation_matrix.cpp
   solve/rotation_quaternion.cpp
+  solve/compose.cpp
+  solve/units.cpp
 )
 
 set(QTUTOR_CORE_INPUT_SOURCES

@@ -72,6 +72,9 @@ constexpr auto keys = std::to_array<std::string_view>({
     "rodrigues.half_angle",
     "rodrigues.degrees_as_radians",
     "rodrigues.sin_cos_swapped",
+    "units.commuted",
+    "compose.order",
+    "compose.added_angles",
 });
 
 using solvers::values_of;
@@ -328,6 +331,48 @@ void rodrigues_mistakes(Collector& c, const Problem& p) {
     c.add("rodrigues.degrees_as_radians",
           [&] { return values_of(rodrigues_with(unit, sin_as_radians(angle), cos_as_radians(angle))); });
     c.add("rodrigues.sin_cos_swapped", [&] { return values_of(rodrigues_with(unit, cos_of(angle), sin_of(angle))); });
+}
+
+namespace {
+
+// The product of signed units left to right, two different units taken in the cyclic
+// order whatever their order (j i = k, as if i j). Every slip with units changes only the
+// sign (the unit itself follows from the units multiplied, whatever the signs), so one
+// named mistake is all that can be told apart from the right answer: this one.
+Quaternion commuted_units(const std::vector<Quaternion>& factors) {
+    const auto sign_of = [](const Quaternion& u) { return (u.w + u.x + u.y + u.z).sign(); };
+    Quaternion value = factors.at(0);
+    for (std::size_t n = 1; n < factors.size(); ++n) {
+        const Quaternion& f = factors[n];
+        Quaternion next = value * f;
+        if (value.w.is_zero() && f.w.is_zero()) {
+            if (next.w.is_zero()) {
+                const int sign = sign_of(value) * sign_of(f);
+                const Quaternion a = sign_of(value) < 0 ? -value : value;
+                const Quaternion b = sign_of(f) < 0 ? -f : f;
+                const Quaternion cyclic = sign_of(a * b) > 0 ? a * b : b * a;
+                next = sign < 0 ? -cyclic : cyclic;
+            }
+        }
+        value = next;
+    }
+    return value;
+}
+
+} // namespace
+
+void units_mistakes(Collector& c, const Problem& p) {
+    c.add("units.commuted", [&] { return values_of(commuted_units(p.units)); });
+}
+
+void compose_mistakes(Collector& c, const Problem& p) {
+    const Quaternion q1 = rotation_quaternion(p.axis.value(), p.angle.value());
+    const Quaternion q2 = rotation_quaternion(p.axis2.value(), p.angle2.value());
+    c.add("compose.order", [&] { return values_of(q1 * q2); });
+    // The angles added as if both turns were about one axis: about the second axis, or the first.
+    const Angle sum = Angle::from_degrees(p.angle->degrees + p.angle2->degrees);
+    c.add("compose.added_angles", [&] { return values_of(rotation_quaternion(*p.axis2, sum)); });
+    c.add("compose.added_angles", [&] { return values_of(rotation_quaternion(*p.axis, sum)); });
 }
 
 } // namespace qtutor::mistakes

@@ -83,6 +83,32 @@ std::optional<Problem> product_candidate(Kind kind, OperandForm, DrawContext& dr
     return with_quaternions(kind, {q1, q2});
 }
 
+std::optional<Problem> units_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    const UnitsRange& range = draw.range().units;
+    const auto count = draw.rng().uniform(range.factors_min, range.factors_max);
+    Problem p;
+    p.kind = kind;
+    Quaternion running;
+    int reversed = 0; // products of two different units met in the order j i, k j, i k
+    for (std::int64_t n = 0; n < count; ++n) {
+        const auto unit = draw.rng().uniform(1, 3);
+        const Number sign(draw.rng().chance(range.negative_percent) ? -1 : 1);
+        const Quaternion plain{Number(0), Number(unit == 1 ? 1 : 0), Number(unit == 2 ? 1 : 0), Number(unit == 3 ? 1 : 0)};
+        p.units.push_back(sign * plain);
+        if (n == 0) {
+            running = plain;
+            continue;
+        }
+        const Quaternion unsigned_running{running.w.abs(), running.x.abs(), running.y.abs(), running.z.abs()};
+        const Quaternion next = unsigned_running * plain;
+        if (running.w.is_zero() && next.w.is_zero() && (next.x + next.y + next.z).sign() < 0) ++reversed;
+        running = running * plain;
+    }
+    // An even number of reversed products would give the same answer commuted: order must matter.
+    if (reversed % 2 == 0) return std::nullopt;
+    return p;
+}
+
 std::optional<Problem> vector_candidate(Kind kind, OperandForm, DrawContext& draw) {
     Problem p;
     p.kind = kind;

@@ -125,6 +125,19 @@ std::string canonical_key(const Problem& problem) {
         key += " v";
         append_key(key, *problem.vector);
     }
+    // Only compose and units fill these: the keys of the other kinds are as they were.
+    if (!problem.units.empty()) {
+        key += " u";
+        for (const Quaternion& u : problem.units) append_key(key, u);
+    }
+    if (problem.axis2) {
+        key += " axis2";
+        append_key(key, *problem.axis2);
+    }
+    if (problem.angle2) {
+        key += " angle2";
+        append_key(key, problem.angle2->degrees);
+    }
     return key;
 }
 

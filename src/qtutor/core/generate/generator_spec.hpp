@@ -58,6 +58,9 @@ struct SectionSpec {
     std::string title;
     RuleText rule;
     std::vector<KindSpec> kinds{}; // in the order exercises cycle through them
+    // Chosen only by its slug or a kind's name: `all` and chapter numbers leave it out,
+    // so that sheets of those stay what they were before the section was added.
+    bool optional = false;
 
     // The kind's entry, or nullptr when the section does not have it.
     const KindSpec* find_kind(Kind kind) const;
@@ -128,6 +131,24 @@ struct AngleInputRange {
     friend bool operator==(const AngleInputRange&, const AngleInputRange&) = default;
 };
 
+// Products of units (kind units): factors_min to factors_max factors i, j, k, each
+// negative with negative_percent % chance.
+struct UnitsRange {
+    int factors_min = 2;
+    int factors_max = 3;
+    int negative_percent = 0;
+
+    friend bool operator==(const UnitsRange&, const UnitsRange&) = default;
+};
+
+// Two rotations in turn (kind compose): with coordinate_axes the axes are two of
+// x, y, z, else two axes of the axis range that are not parallel; angles of `angles`.
+struct ComposeRange {
+    bool coordinate_axes = false;
+
+    friend bool operator==(const ComposeRange&, const ComposeRange&) = default;
+};
+
 // Everything the generators draw from at one difficulty.
 struct DifficultyRange {
     std::string description{}; // one line for a sheet's header or --help
@@ -139,6 +160,8 @@ struct DifficultyRange {
     AngleRange rodrigues_angles; // rodrigues (used whole: sin θ, cos θ)
     UnitQuaternionRange unit_quaternions;
     AngleInputRange angle_inputs;
+    UnitsRange units;
+    ComposeRange compose;
 
     friend bool operator==(const DifficultyRange&, const DifficultyRange&) = default;
 };

@@ -31,5 +31,9 @@ std::optional<Problem> vector_candidate(Kind kind, OperandForm form, DrawContext
 std::optional<Problem> rotate_candidate(Kind kind, OperandForm form, DrawContext& draw);
 std::optional<Problem> matrix_candidate(Kind kind, OperandForm form, DrawContext& draw);
 std::optional<Problem> rodrigues_candidate(Kind kind, OperandForm form, DrawContext& draw);
+// Factors i, j, k whose product depends on their order (commuting them changes it).
+std::optional<Problem> units_candidate(Kind kind, OperandForm form, DrawContext& draw);
+// Two turns about axes that are not parallel.
+std::optional<Problem> compose_candidate(Kind kind, OperandForm form, DrawContext& draw);
 
 } // namespace qtutor::generators

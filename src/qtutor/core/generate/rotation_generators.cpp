@@ -68,6 +68,23 @@ std::optional<Problem> rotate_candidate(Kind kind, OperandForm form, DrawContext
     return p;
 }
 
+std::optional<Problem> compose_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    const auto axis = [&] {
+        if (!draw.range().compose.coordinate_axes) return draw.axis();
+        const auto n = draw.rng().uniform(0, 2);
+        return Vec3{Number(n == 0 ? 1 : 0), Number(n == 1 ? 1 : 0), Number(n == 2 ? 1 : 0)};
+    };
+    Problem p;
+    p.kind = kind;
+    p.axis = axis();
+    p.angle = draw.angle(draw.range().angles, true);
+    p.axis2 = axis();
+    p.angle2 = draw.angle(draw.range().angles, true);
+    // About one axis the turns simply add: nothing to compose.
+    if (cross(*p.axis, *p.axis2).is_zero()) return std::nullopt;
+    return p;
+}
+
 std::optional<Problem> matrix_candidate(Kind kind, OperandForm, DrawContext& draw) {
     Problem p;
     p.kind = kind;

@@ -114,7 +114,9 @@ std::vector<std::string> resolve_sections(const std::vector<std::string>& names,
     for (const std::string& raw : names) {
         const std::string_view name = trim_entry(raw);
         if (name == "all") {
-            for (const SectionSpec& section : spec.sections) select(selected, section, std::nullopt);
+            for (const SectionSpec& section : spec.sections) {
+                if (!section.optional) select(selected, section, std::nullopt);
+            }
             continue;
         }
         if (name.find(':') != std::string_view::npos) {
@@ -134,7 +136,7 @@ std::vector<std::string> resolve_sections(const std::vector<std::string>& names,
         }
         bool matched = false;
         for (const SectionSpec& section : spec.sections) {
-            if (!chapter_matches(section.chapter, name)) continue;
+            if (section.optional || !chapter_matches(section.chapter, name)) continue;
             select(selected, section, std::nullopt);
             matched = true;
         }

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/input/expression_parser.hpp"
 
 namespace qtutor {
@@ -130,5 +131,62 @@ Quaternion parse_quaternion(std::string_view text) { return ValueParser(text).qu
 Vec3 parse_vector(std::string_view text) { return ValueParser(text).vector(); }
 
 Angle parse_angle(std::string_view text) { return ValueParser(text).angle(); }
+
+std::vector<Quaternion> parse_units(std::string_view text) {
+    const auto fail = [&](const std::string& message, std::size_t at) {
+        throw InputError(message, std::string(text), at);
+    };
+    const auto starts = [&](std::size_t at, std::string_view what) { return text.substr(at).starts_with(what); };
+    const auto skip_separators = [&](std::size_t at) {
+        for (;;) {
+            if (at < text.size() && (text[at] == ' ' || text[at] == '\t' || text[at] == '*')) {
+                ++at;
+            } else if (starts(at, "\u00B7")) {
+                at += 2;
+            } else {
+                return at;
+            }
+        }
+    };
+    std::vector<Quaternion> factors;
+    std::size_t at = skip_separators(0);
+    if (at == text.size()) fail("expected a product of units such as \"i j k\"", at);
+    while (at < text.size()) {
+        const std::size_t begin = at;
+        const bool paren = text[at] == '(';
+        if (paren) at = skip_separators(at + 1);
+        int sign = 1;
+        if (at < text.size() && (text[at] == '-' || text[at] == '+')) {
+            sign = text[at] == '-' ? -1 : 1;
+            ++at;
+        } else if (starts(at, "\u2212")) {
+            sign = -1;
+            at += 3;
+        }
+        if (at < text.size() && text[at] == ' ') at = skip_separators(at);
+        if (at >= text.size()) fail("expected a unit 1, i, j or k", at);
+        Quaternion unit;
+        switch (text[at]) {
+        case '1': unit = {Number(sign), Number(0), Number(0), Number(0)}; break;
+        case 'i': unit = {Number(0), Number(sign), Number(0), Number(0)}; break;
+        case 'j': unit = {Number(0), Number(0), Number(sign), Number(0)}; break;
+        case 'k': unit = {Number(0), Number(0), Number(0), Number(sign)}; break;
+        default: fail("expected a unit 1, i, j or k", at);
+        }
+        ++at;
+        if (text[at - 1] != '1' && starts(at, "\u20D7")) at += 3; // i⃗: the arrow of the chapter's notation
+        if (paren) {
+            at = skip_separators(at);
+            if (at >= text.size() || text[at] != ')') fail("expected ')' after the unit", at);
+            ++at;
+        }
+        if (factors.size() == max_unit_factors) {
+            fail("at most " + std::to_string(max_unit_factors) + " units in a product", begin);
+        }
+        factors.push_back(unit);
+        at = skip_separators(at);
+    }
+    return factors;
+}
 
 } // namespace qtutor

@@ -46,6 +46,14 @@ Vec3 parse_vector(std::string_view text);
 // approximate. π marked as degrees, or π² and 1/π, are InputErrors.
 Angle parse_angle(std::string_view text);
 
+// A product of signed units, the operand of `qtutor solve units`: each factor 1, i,
+// j or k (i⃗ too), with an optional sign before it (-, −, +) or in parentheses
+// ((−j)), the factors side by side or separated by spaces, * or ·: "i j k",
+// "-j i", "ijk", "(-k)*j". Each factor is returned as a quaternion (−j is
+// [0, 0, −1, 0]). At most max_unit_factors of them.
+inline constexpr std::size_t max_unit_factors = 64;
+std::vector<Quaternion> parse_units(std::string_view text);
+
 // ---- answers as students write them (read by answer_reader) ----
 
 // The digits of a number written as one literal (12, 0.707, 65.90), sign aside.

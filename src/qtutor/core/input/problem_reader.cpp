@@ -57,21 +57,35 @@ void read_operand(Problem& problem, const OperandName& operand, const std::strin
         problem.scalars.push_back(parse_number(text));
         return;
     case Operand::Angle:
-        problem.angle = parse_angle(text);
+        (operand.field == OperandField::Angle2 ? problem.angle2 : problem.angle) = parse_angle(text);
         return;
     case Operand::Vector: {
         const std::optional<Vec3> axis = axis_word(text);
-        (operand.field == OperandField::Axis ? problem.axis : problem.vector) = axis ? *axis : parse_vector(text);
+        std::optional<Vec3>& field = operand.field == OperandField::Axis    ? problem.axis
+                                     : operand.field == OperandField::Axis2 ? problem.axis2
+                                                                            : problem.vector;
+        field = axis ? *axis : parse_vector(text);
         return;
     }
+    case Operand::Units:
+        problem.units = parse_units(text);
+        return;
     }
 }
 
 } // namespace
 
-Problem read_problem(Kind kind, const std::vector<std::string>& operands) {
+Problem read_problem(Kind kind, const std::vector<std::string>& typed) {
     const KindInfo& info = kind_info(kind);
     const auto forms = operand_forms(info);
+    // A product of units may be typed unquoted, one unit a word: `units i j k` is `units "i j k"`.
+    std::vector<std::string> operands = typed;
+    if (forms.size() == 1 && forms[0].size() == 1 && operand_named(forms[0][0]).type == Operand::Units &&
+        operands.size() > 1) {
+        std::string joined;
+        for (const std::string& word : typed) joined += (joined.empty() ? "" : " ") + word;
+        operands = {joined};
+    }
     const std::vector<std::string_view>* form = nullptr;
     for (const auto& f : forms) {
         if (f.size() == operands.size()) form = &f;
@@ -84,7 +98,8 @@ Problem read_problem(Kind kind, const std::vector<std::string>& operands) {
         const OperandName& operand = operand_named((*form)[i]);
         try {
             read_operand(problem, operand, operands[i]);
-            if (has_decimal_literal(operands[i])) problem.written_in_decimals = true;
+            // A product of units has no numbers (and the lexer does not read i⃗'s arrow).
+            if (operand.type != Operand::Units && has_decimal_literal(operands[i])) problem.written_in_decimals = true;
         } catch (const InputError& e) {
             throw InputError("operand " + std::to_string(i + 1) + " (" + std::string(operand.name) + "): " + e.what(),
                              e.input(), e.position());

@@ -35,6 +35,8 @@ constexpr std::array<KindBehaviour, kind_count> behaviours{{
     {Kind::Rotate, rotate_solution, rotate_answer, rotate_mistakes, rotate_candidate},
     {Kind::Matrix, matrix_solution, matrix_answer, matrix_mistakes, matrix_candidate},
     {Kind::Rodrigues, rodrigues_solution, rodrigues_answer, rodrigues_mistakes, rodrigues_candidate},
+    {Kind::Units, units_solution, units_answer, units_mistakes, units_candidate},
+    {Kind::Compose, compose_solution, compose_answer, compose_mistakes, compose_candidate},
 }};
 
 // Row i is Kind i, and no row lacks a function.

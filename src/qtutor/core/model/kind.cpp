@@ -47,6 +47,11 @@ constexpr std::array<KindInfo, kind_count> kinds{{
      AnswerShape::Matrix, NegatedAnswer::Different, Picture::Rotation, "the zero quaternion has no rotation matrix"},
     {Kind::Rodrigues, "rodrigues", "6", "AXIS ANGLE", "(0,0,1) 60", "rotation matrix by Rodrigues' formula",
      AnswerShape::Matrix, NegatedAnswer::Different, Picture::Rotation, ""},
+    {Kind::Units, "units", "1", "UNITS", "-j i k", "product of the units 1, i, j, k: i² = j² = k² = −1, ij = k, ji = −k",
+     AnswerShape::Quaternion, NegatedAnswer::Different, Picture::None, ""},
+    {Kind::Compose, "compose", "6", "AXIS1 ANGLE1 AXIS2 ANGLE2", "(1,0,0) 90 (0,0,1) 90",
+     "first a turn about AXIS1, then one about AXIS2: q = q₂q₁",
+     AnswerShape::Quaternion, NegatedAnswer::SameRotation, Picture::None, ""},
 }};
 
 constexpr bool in_kind_order() {
@@ -89,6 +94,11 @@ constexpr auto operand_names = std::to_array<OperandName>({
     {"AXIS", Operand::Vector, OperandField::Axis},
     {"ANGLE", Operand::Angle, OperandField::Angle},
     {"VECTOR", Operand::Vector, OperandField::Vector},
+    {"UNITS", Operand::Units, OperandField::Units},
+    {"AXIS1", Operand::Vector, OperandField::Axis},
+    {"ANGLE1", Operand::Angle, OperandField::Angle},
+    {"AXIS2", Operand::Vector, OperandField::Axis2},
+    {"ANGLE2", Operand::Angle, OperandField::Angle2},
 });
 
 std::vector<std::string_view> split(std::string_view text, std::string_view separator) {

@@ -30,17 +30,21 @@ enum class Kind {
     Rotate,     // 9.b: v' = vector part of q[0, v]q̃
     Matrix,     // 10: rotation matrix of q
     Rodrigues,  // 6/10: the same matrix from axis and angle by Rodrigues' formula
+    Units,      // 1: a product of the units 1, i, j, k and their negatives
+    Compose,    // 6/5.c: two rotations in turn, q = q₂q₁
 };
 
-// How many kinds there are (update it when a kind is added after Rodrigues); every
+// How many kinds there are (update it when a kind is added after Compose); every
 // per-kind table has this many rows, in Kind order.
-inline constexpr std::size_t kind_count = static_cast<std::size_t>(Kind::Rodrigues) + 1;
+inline constexpr std::size_t kind_count = static_cast<std::size_t>(Kind::Compose) + 1;
 
 // The operands a kind reads, in order, as typed after `qtutor solve KIND`.
-enum class Operand { Quaternion, Vector, Scalar, Angle };
+// Units: a product of signed units written "i j k", "-j i".
+enum class Operand { Quaternion, Vector, Scalar, Angle, Units };
 
 // Where an operand goes in a Problem (problem.hpp lists the fields per kind).
-enum class OperandField { Quaternions, Scalars, Axis, Angle, Vector };
+// Axis2 and Angle2: the second rotation of compose.
+enum class OperandField { Quaternions, Scalars, Axis, Angle, Vector, Units, Axis2, Angle2 };
 
 // One operand name of the usage strings ("Q1"): what it is and where it goes.
 struct OperandName {

@@ -19,6 +19,8 @@ namespace qtutor {
 //   vector:             vector = v
 //   rotation, exp, rodrigues: axis, angle
 //   rotate:             quaternions = {q} or axis + angle; vector = v
+//   units:              units = the factors, each ±1, ±i, ±j or ±k
+//   compose:            axis + angle (the first turn), axis2 + angle2 (the second)
 struct Problem {
     Kind kind = Kind::Parts;
     std::vector<Quaternion> quaternions;
@@ -26,6 +28,9 @@ struct Problem {
     std::optional<Vec3> axis;
     std::optional<Angle> angle;
     std::optional<Vec3> vector;
+    std::vector<Quaternion> units;
+    std::optional<Vec3> axis2;
+    std::optional<Angle> angle2;
     // An operand was typed with a decimal point (0.25): the answer is shown in
     // decimals (render's PrintOptions::decimal_numbers), the values stay exact.
     bool written_in_decimals = false;

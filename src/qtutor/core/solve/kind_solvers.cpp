@@ -7,6 +7,7 @@
 #include "qtutor/core/math/trig.hpp"
 #include "qtutor/core/solve/angle_between.hpp"
 #include "qtutor/core/solve/answer.hpp"
+#include "qtutor/core/solve/compose.hpp"
 #include "qtutor/core/solve/conjugate.hpp"
 #include "qtutor/core/solve/dot.hpp"
 #include "qtutor/core/solve/exponential.hpp"
@@ -18,6 +19,7 @@
 #include "qtutor/core/solve/rotate_vector.hpp"
 #include "qtutor/core/solve/rotation_matrix.hpp"
 #include "qtutor/core/solve/rotation_quaternion.hpp"
+#include "qtutor/core/solve/units.hpp"
 
 namespace qtutor::solvers {
 
@@ -124,5 +126,13 @@ Answer matrix_answer(const Problem& p) {
 
 Solution rodrigues_solution(const Problem& p) { return solve_rodrigues(*p.axis, *p.angle); }
 Answer rodrigues_answer(const Problem& p) { return answer_of(p, values_of(rodrigues_matrix(*p.axis, *p.angle))); }
+
+Solution units_solution(const Problem& p) { return solve_units(p.units); }
+Answer units_answer(const Problem& p) { return answer_of(p, values_of(units_product(p.units))); }
+
+Solution compose_solution(const Problem& p) { return solve_compose(*p.axis, *p.angle, *p.axis2, *p.angle2); }
+Answer compose_answer(const Problem& p) {
+    return answer_of(p, values_of(rotation_quaternion(*p.axis2, *p.angle2) * rotation_quaternion(*p.axis, *p.angle)));
+}
 
 } // namespace qtutor::solvers

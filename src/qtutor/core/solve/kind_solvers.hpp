@@ -46,5 +46,10 @@ Solution matrix_solution(const Problem& p);
 Answer matrix_answer(const Problem& p);
 Solution rodrigues_solution(const Problem& p);
 Answer rodrigues_answer(const Problem& p);
+Solution units_solution(const Problem& p);
+Answer units_answer(const Problem& p);
+Solution compose_solution(const Problem& p);
+// q₂q₁, the rotation quaternions of the second and the first turn.
+Answer compose_answer(const Problem& p);
 
 } // namespace qtutor::solvers

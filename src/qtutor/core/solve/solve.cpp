@@ -23,6 +23,9 @@ struct Needs {
     bool vector = false;
     bool axis = false;
     bool angle = false;
+    bool units = false;
+    bool axis2 = false;
+    bool angle2 = false;
 };
 
 Needs form_needs(const std::vector<std::string_view>& form) {
@@ -34,6 +37,9 @@ Needs form_needs(const std::vector<std::string_view>& form) {
         case OperandField::Vector: needs.vector = true; break;
         case OperandField::Axis: needs.axis = true; break;
         case OperandField::Angle: needs.angle = true; break;
+        case OperandField::Units: needs.units = true; break;
+        case OperandField::Axis2: needs.axis2 = true; break;
+        case OperandField::Angle2: needs.angle2 = true; break;
         }
     }
     return needs;
@@ -42,13 +48,15 @@ Needs form_needs(const std::vector<std::string_view>& form) {
 // What a needs and b does not.
 Needs minus(const Needs& a, const Needs& b) {
     return {a.quaternions != b.quaternions ? a.quaternions : 0, a.scalars != b.scalars ? a.scalars : 0,
-            a.vector && !b.vector, a.axis && !b.axis, a.angle && !b.angle};
+            a.vector && !b.vector, a.axis && !b.axis, a.angle && !b.angle, a.units && !b.units,
+            a.axis2 && !b.axis2, a.angle2 && !b.angle2};
 }
 
 // What a and b both need.
 Needs common(const Needs& a, const Needs& b) {
     return {a.quaternions == b.quaternions ? a.quaternions : 0, a.scalars == b.scalars ? a.scalars : 0,
-            a.vector && b.vector, a.axis && b.axis, a.angle && b.angle};
+            a.vector && b.vector, a.axis && b.axis, a.angle && b.angle, a.units && b.units,
+            a.axis2 && b.axis2, a.angle2 && b.angle2};
 }
 
 std::string kind_name(const Problem& p) { return std::string(kind_info(p.kind).name); }
@@ -71,12 +79,16 @@ void require(const Problem& p, const Needs& needs) {
     if (needs.vector && !p.vector) throw MathError(kind_name(p) + " needs a vector");
     if (needs.axis && !p.axis) throw MathError(kind_name(p) + " needs a rotation axis");
     if (needs.angle && !p.angle) throw MathError(kind_name(p) + " needs an angle");
+    if (needs.units && p.units.empty()) throw MathError(kind_name(p) + " needs a product of units");
+    if (needs.axis2 && !p.axis2) throw MathError(kind_name(p) + " needs a second rotation axis");
+    if (needs.angle2 && !p.angle2) throw MathError(kind_name(p) + " needs a second angle");
 }
 
 // Whether p has any of the operands `needs` names.
 bool has_any(const Problem& p, const Needs& needs) {
     return (needs.quaternions > 0 && !p.quaternions.empty()) || (needs.scalars > 0 && !p.scalars.empty()) ||
-           (needs.vector && p.vector) || (needs.axis && p.axis) || (needs.angle && p.angle);
+           (needs.vector && p.vector) || (needs.axis && p.axis) || (needs.angle && p.angle) ||
+           (needs.units && !p.units.empty()) || (needs.axis2 && p.axis2) || (needs.angle2 && p.angle2);
 }
 
 // "a quaternion", "an axis and an angle".
@@ -89,6 +101,9 @@ std::string described(const Needs& needs) {
     if (needs.vector) parts.emplace_back("a vector");
     if (needs.axis) parts.emplace_back("an axis");
     if (needs.angle) parts.emplace_back("an angle");
+    if (needs.units) parts.emplace_back("a product of units");
+    if (needs.axis2) parts.emplace_back("a second axis");
+    if (needs.angle2) parts.emplace_back("a second angle");
     std::string text;
     for (const auto& part : parts) text += (text.empty() ? "" : " and ") + part;
     return text;

@@ -68,10 +68,11 @@ std::vector<std::string> solve_operands(const Problem& problem) {
     std::vector<std::string> out;
     for (const std::string_view name : operand_names(problem)) {
         const std::string_view placeholder = placeholder_of_operand(name);
-        if (placeholder == "angle") {
-            if (!problem.angle) throw std::logic_error("the problem has no angle");
+        if (placeholder == "angle" || placeholder == "angle1" || placeholder == "angle2") {
+            const auto& angle = placeholder == "angle2" ? problem.angle2 : problem.angle;
+            if (!angle) throw std::logic_error("the problem has no angle");
             // A bare number is read as degrees.
-            out.push_back(print(ex::num(problem.angle->degrees), Syntax::Ascii, options));
+            out.push_back(print(ex::num(angle->degrees), Syntax::Ascii, options));
         } else {
             out.push_back(print(prompt_operand(problem, placeholder), Syntax::Ascii, options));
         }

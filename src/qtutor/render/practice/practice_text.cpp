@@ -1,5 +1,6 @@
 #include "qtutor/render/practice/practice_text.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -63,11 +64,12 @@ std::string plural(int n, std::string_view one, std::string_view many) {
 }
 
 std::string sections_text(const PracticeOptions& options, const GeneratorSpec& spec) {
-    if (options.sections.size() == spec.sections.size()) {
-        bool whole = true;
-        for (const auto& selector : options.sections) whole = whole && selector.find(':') == std::string::npos;
-        if (whole) return "all sections";
-    }
+    // `all`: every section but the optional ones, each whole, in any order.
+    std::vector<std::string> given = options.sections;
+    std::vector<std::string> all = resolve_sections({"all"}, spec);
+    std::sort(given.begin(), given.end());
+    std::sort(all.begin(), all.end());
+    if (given == all) return "all sections";
     std::string text;
     for (const auto& selector : options.sections) {
         const SectionSelection selection = parse_section_selector(selector, spec);

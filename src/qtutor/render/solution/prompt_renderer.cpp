@@ -6,6 +6,7 @@
 #include "qtutor/core/solve/answer.hpp"
 #include "qtutor/core/solve/literals.hpp"
 #include "qtutor/core/solve/names.hpp"
+#include "qtutor/core/solve/units.hpp"
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/render/solution/html_renderer.hpp"
 #include "qtutor/render/solution/markdown_renderer.hpp"
@@ -105,17 +106,22 @@ Expr prompt_operand(const Problem& problem, std::string_view placeholder) {
     if (placeholder == "q2") return given_quaternion(quaternion_at(problem, 1, placeholder));
     if (placeholder == "a" || placeholder == "real") return ex::num(scalar_at(problem, 0, placeholder));
     if (placeholder == "b") return ex::num(scalar_at(problem, 1, placeholder));
-    if (placeholder == "v") {
-        if (!problem.vector) missing(placeholder);
-        return solvers::vector_literal(*problem.vector);
-    }
-    if (placeholder == "axis") {
-        if (!problem.axis) missing(placeholder);
-        return solvers::vector_literal(*problem.axis);
-    }
-    if (placeholder == "angle") {
-        if (!problem.angle) missing(placeholder);
-        return solvers::degrees_of(*problem.angle);
+    const auto vector_in = [&](const std::optional<Vec3>& v) {
+        if (!v) missing(placeholder);
+        return solvers::vector_literal(*v);
+    };
+    const auto angle_in = [&](const std::optional<Angle>& a) {
+        if (!a) missing(placeholder);
+        return solvers::degrees_of(*a);
+    };
+    if (placeholder == "v") return vector_in(problem.vector);
+    if (placeholder == "axis" || placeholder == "axis1") return vector_in(problem.axis);
+    if (placeholder == "angle" || placeholder == "angle1") return angle_in(problem.angle);
+    if (placeholder == "axis2") return vector_in(problem.axis2);
+    if (placeholder == "angle2") return angle_in(problem.angle2);
+    if (placeholder == "units") {
+        if (problem.units.empty()) missing(placeholder);
+        return solvers::units_expression(problem.units);
     }
     throw std::logic_error("unknown prompt placeholder {" + std::string(placeholder) + "}");
 }
