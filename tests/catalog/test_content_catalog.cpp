@@ -36,6 +36,8 @@ std::vector<Names> expected_placeholders(Kind kind) {
         case Kind::Exp:
         case Kind::Rodrigues: return {{"axis", "angle"}};
         case Kind::Rotate: return {{"q", "v"}, {"axis", "angle", "v"}};
+        case Kind::Units: return {{"units"}};
+        case Kind::Compose: return {{"axis1", "angle1", "axis2", "angle2"}};
         default: return {{"q"}};
     }
 }
@@ -50,7 +52,12 @@ TEST(ContentCatalog, ParsesAndHasTheFourteenSectionsInOrder) {
     const GeneratorSpec& spec = generator_spec();
     std::vector<std::string> slugs;
     std::vector<std::string> chapters;
+    std::vector<std::string> optional;
     for (const auto& s : spec.sections) {
+        if (s.optional) {
+            optional.push_back(s.slug);
+            continue;
+        }
         slugs.push_back(s.slug);
         chapters.push_back(s.chapter);
         EXPECT_FALSE(s.title.empty()) << s.slug;
@@ -61,6 +68,10 @@ TEST(ContentCatalog, ParsesAndHasTheFourteenSectionsInOrder) {
                                                "matrix"}));
     EXPECT_EQ(chapters, (std::vector<std::string>{"1", "2", "2", "3", "4", "5.a", "5.b", "5.c", "6", "7", "8", "9.a",
                                                   "9.b", "10"}));
+    // Issue 16's, after the chapter's fourteen: `all` leaves them out.
+    EXPECT_EQ(optional, (std::vector<std::string>{"units", "compose"}));
+    EXPECT_EQ(spec.sections.size(), 16U);
+    EXPECT_EQ(resolve_sections({"all"}, spec), slugs);
 }
 
 TEST(ContentCatalog, EveryKindIsInExactlyOneSection) {

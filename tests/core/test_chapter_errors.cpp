@@ -133,6 +133,14 @@ TEST(ChapterPhrases, EveryPhraseKeyExists) {
     Problem rotate_axis = with_axis(Kind::Rotate, vec(1, 0, 0), 90);
     rotate_axis.vector = vec(0, 1, 2);
     problems.push_back(rotate_axis);
+    Problem units;
+    units.kind = Kind::Units;
+    units.units = {quat(0, 0, -1, 0), quat(0, 1, 0, 0)};
+    problems.push_back(units);
+    Problem compose = with_axis(Kind::Compose, vec(1, 0, 0), 90);
+    compose.axis2 = vec(0, 0, 1);
+    compose.angle2 = Angle::from_degrees(Number(90));
+    problems.push_back(compose);
 
     std::set<Kind> kinds;
     for (const auto& p : problems) {

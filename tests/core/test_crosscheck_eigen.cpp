@@ -243,3 +243,36 @@ TEST(CrossCheckEigen, Rodrigues) {
     cross_check(Kind::Rodrigues, 28, axis_and_angle,
                 [](const Problem& p) { return values(Eigen::Matrix3d(eigen_rotation(p).toRotationMatrix())); });
 }
+
+// Products of up to 8 signed units 1, i, j, k, multiplied by Eigen left to right.
+TEST(CrossCheckEigen, Units) {
+    cross_check(
+        Kind::Units, 30,
+        [](RandomInputs& r) {
+            Problem p;
+            p.units = r.signed_units(8);
+            return p;
+        },
+        [](const Problem& p) {
+            Eigen::Quaterniond product = to_eigen(p.units.front());
+            for (std::size_t n = 1; n < p.units.size(); ++n) product = product * to_eigen(p.units[n]);
+            return values(product);
+        });
+}
+
+// First θ₁ about v⃗₁, then θ₂ about v⃗₂: Eigen's AngleAxis quaternions, the second times the first.
+TEST(CrossCheckEigen, Compose) {
+    cross_check(
+        Kind::Compose, 31,
+        [](RandomInputs& r) {
+            Problem p = axis_and_angle(r);
+            p.axis2 = r.axis();
+            p.angle2 = r.angle();
+            return p;
+        },
+        [](const Problem& p) {
+            const Eigen::Quaterniond q1(eigen_rotation(p));
+            const Eigen::Quaterniond q2(Eigen::AngleAxisd(radians(*p.angle2), to_eigen(*p.axis2).normalized()));
+            return values(q2 * q1);
+        });
+}

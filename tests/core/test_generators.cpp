@@ -113,6 +113,13 @@ std::string degeneracy(const Problem& p) {
         case Kind::Rodrigues:
             if (!needs(0, 0, true, true, false)) return "wrong operands";
             break;
+        case Kind::Units:
+            if (!needs(0, 0, false, false, false) || p.units.empty()) return "wrong operands";
+            break;
+        case Kind::Compose:
+            if (!needs(0, 0, true, true, false) || !p.axis2 || !p.angle2) return "wrong operands";
+            if (cross(*p.axis, *p.axis2).is_zero()) return "parallel axes";
+            break;
         case Kind::Rotate:
             if (!needs(1, 0, false, false, true) && !needs(0, 0, true, true, true)) return "wrong operands";
             if (!p.quaternions.empty() && norm_squared(p.quaternions[0]) != Number(1)) return "rotate by a non-unit q";
@@ -125,7 +132,7 @@ TEST(Generators, SameSeedGivesIdenticalExercises) {
     for (const Difficulty d : all_difficulties) {
         const auto a = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
         const auto b = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
-        ASSERT_EQ(a.size(), 14u * 4u);
+        ASSERT_EQ(a.size(), 16u * 4u); // the chapter's fourteen sections and issue 16's two
         EXPECT_EQ(keys_of(a), keys_of(b)) << difficulty_name(d);
     }
 }
@@ -429,9 +436,17 @@ TEST(ResolveSections, SlugsChapterNumbersKindsAndAll) {
     EXPECT_EQ(resolve_sections({"rodrigues", "exp"}, generator_spec()), (V{"matrix:rodrigues", "exponential"}));
     EXPECT_EQ(resolve_sections({"norm:length"}, generator_spec()), (V{"norm:length"}));
     EXPECT_EQ(resolve_sections({"sums:combine+add"}, generator_spec()), (V{"sums"}));
-    EXPECT_EQ(resolve_sections({"all"}, generator_spec()), all_slugs());
+    // `all` and chapter numbers leave out the optional sections, units and compose.
+    V chapter = all_slugs();
+    std::erase(chapter, "units");
+    std::erase(chapter, "compose");
+    EXPECT_EQ(resolve_sections({"all"}, generator_spec()), chapter);
     EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).front(), "rotate");
     EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).size(), 14u);
+    EXPECT_EQ(resolve_sections({"1"}, generator_spec()), (V{"parts"}));
+    EXPECT_EQ(resolve_sections({"6"}, generator_spec()), (V{"rotation"}));
+    EXPECT_EQ(resolve_sections({"all", "compose"}, generator_spec()).back(), "compose");
+    EXPECT_EQ(resolve_sections({"units", "compose"}, generator_spec()), (V{"units", "compose"}));
 }
 
 TEST(ResolveSections, UnknownNamesListTheValidOnes) {

@@ -333,6 +333,13 @@ Problem random_problem(Kind kind, qtutor::testing::RandomInputs& rng) {
         p.axis = rng.axis();
         p.angle = rng.angle();
         break;
+    case Kind::Units: p.units = rng.signed_units(6); break;
+    case Kind::Compose:
+        p.axis = rng.axis();
+        p.angle = rng.angle();
+        p.axis2 = rng.axis();
+        p.angle2 = rng.angle();
+        break;
     case Kind::Rotate:
         if (rng.integer(0, 1) == 0) {
             p.quaternions = {rng.nonzero_quaternion()};
@@ -353,7 +360,10 @@ TEST(MistakeNamed, EveryMistakeOnGeneratedAndRandomExercises) {
     // Issue 15's mistakes, each named on the generated exercises of every level.
     const std::vector<std::string> every_level = {"conjugate.unchanged", "conjugate.real_only", "inverse.unchanged",
                                                   "angle.doubled", "angle.supplement", "exp.no_sin", "norm.vector_only",
-                                                  "length.vector_only", "rotate.half_product"};
+                                                  "length.vector_only", "rotate.half_product",
+                                                  // Issue 16's.
+                                                  "units.commuted", "compose.order",
+                                                  "compose.added_angles"};
     for (const Difficulty d : all_difficulties) {
         const std::map<std::string, int> before = tally.exact;
         for (std::uint64_t seed = 0; seed < 4; ++seed) {

@@ -68,6 +68,7 @@ TEST(DecimalAnswers, EveryKindAnswersInDecimalsEqualToTheExactValue) {
     options.decimal_numbers = true;
     options.decimals = 6;
     for (const KindInfo& info : all_kinds()) {
+        if (info.kind == Kind::Units) continue; // its operand, i j k, has no number to write in decimals
         for (int v = 0; v < variants_per_kind; ++v) {
             const std::vector<std::string> operands = decimal_operands(info.example, engine);
             std::string what = std::string(info.name);

@@ -97,6 +97,15 @@ std::vector<Problem> problems() {
     p.quaternions = {quat(root(2, Rational(1, 2)), root(2, Rational(1, 2)), 0, 0)};
     p.vector = vec(0, 1, 2);
     list.push_back(p);
+    p = make(Kind::Units);
+    p.units = {quat(0, 0, -1, 0), quat(0, 1, 0, 0), quat(0, 0, 0, 1)};
+    list.push_back(p);
+    p = make(Kind::Compose);
+    p.axis = vec(1, 0, 0);
+    p.angle = Angle::from_degrees(Number(90));
+    p.axis2 = vec(0, 0, 1);
+    p.angle2 = Angle::from_degrees(Number(90));
+    list.push_back(p);
     return list;
 }
 

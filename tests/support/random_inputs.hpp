@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "qtutor/core/math/angle.hpp"
 #include "qtutor/core/math/exact.hpp"
@@ -66,6 +67,18 @@ public:
         if (m_style != ComponentStyle::Textbook) return Angle::from_degrees(Number(Rational(integer(-359999, 359999), 1000)));
         if (integer(0, 1) == 0) return Angle::from_degrees(Number(15 * integer(-24, 24)));
         return Angle::from_degrees(Number(integer(-360, 360)));
+    }
+
+    // 1 to max_count factors, each ±1, ±i, ±j or ±k (1 one time in eight), as quaternions.
+    std::vector<Quaternion> signed_units(int max_count) {
+        std::vector<Quaternion> units(static_cast<std::size_t>(integer(1, max_count)));
+        for (Quaternion& u : units) {
+            const std::int64_t which = integer(0, 7) == 0 ? 0 : integer(1, 3);
+            const Number sign(integer(0, 1) == 0 ? 1 : -1);
+            u = {Number(which == 0 ? 1 : 0), Number(which == 1 ? 1 : 0), Number(which == 2 ? 1 : 0), Number(which == 3 ? 1 : 0)};
+            u = sign * u;
+        }
+        return units;
     }
 
     // A multiple of 30°: its half is a multiple of 15°, so every rotation built from it is exact.
