@@ -86,7 +86,8 @@ TEST(ContentCatalog, EveryKindIsInExactlyOneSection) {
 }
 
 TEST(ContentCatalog, EveryPromptNamesExactlyTheOperandsOfItsKind) {
-    const std::set<std::string> valid{"q", "q1", "q2", "a", "b", "real", "v", "axis", "angle"};
+    const std::set<std::string> valid{"q",     "q1",    "q2",    "a",      "b",     "real",  "v",
+                                      "axis",  "angle", "units", "axis1", "angle1", "axis2", "angle2"};
     for (const KindInfo& info : all_kinds()) {
         const int count = prompt_count(info.kind);
         const auto forms = expected_placeholders(info.kind);
@@ -124,10 +125,10 @@ TEST(ContentCatalog, GeneratesFromTheRealSpec) {
     for (const auto& s : generator_spec().sections) all.push_back(s.slug);
     for (const Difficulty d : all_difficulties) {
         const auto exercises = generate_exercises(all, 3, d, generator_spec(), 42);
-        ASSERT_EQ(exercises.size(), 14u * 3u);
+        ASSERT_EQ(exercises.size(), 16u * 3u);
         for (const auto& e : exercises) {
             const Names names = names_in(prompt_template(e.problem.kind, e.prompt));
-            EXPECT_EQ(names.contains("axis"), e.problem.axis.has_value()) << e.id;
+            EXPECT_EQ(names.contains("axis") || names.contains("axis1"), e.problem.axis.has_value()) << e.id;
             EXPECT_EQ(names.contains("q"), e.problem.quaternions.size() == 1) << e.id;
         }
     }
@@ -143,7 +144,7 @@ TEST(ContentCatalog, PlaceholderParsing) {
     EXPECT_THROW(prompt_placeholders("q = {{q}}"), std::logic_error);
     EXPECT_EQ(placeholders_for(Kind::Rotate, OperandForm::AxisAngle), (std::vector<std::string_view>{"angle", "axis", "v"}));
     EXPECT_TRUE(placeholders_for(Kind::Norm, OperandForm::AxisAngle).empty());
-    EXPECT_EQ(placeholder_names().size(), 9u);
+    EXPECT_EQ(placeholder_names().size(), 14u);
 }
 
 // Mutates the real file and expects parse_sections_content to reject it with a

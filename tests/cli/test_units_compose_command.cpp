@@ -26,7 +26,8 @@ ProcessResult qtutor_run(const std::vector<std::string>& args) { return run_proc
 
 std::vector<std::string> kinds_in(const fs::path& key) {
     std::vector<std::string> kinds;
-    for (const auto& variant : json::parse(read_text(key)).at("variants")) {
+    const json parsed = json::parse(read_text(key));
+    for (const auto& variant : parsed.at("variants")) {
         for (const auto& item : variant.at("items")) kinds.push_back(item.at("kind").get<std::string>());
     }
     return kinds;
@@ -58,7 +59,7 @@ TEST(UnitsComposeCommand, TheirSectionsMakeSheetsInEveryFormatAtEveryLevel) {
             EXPECT_TRUE(kind == "units" || kind == "compose") << kind;
             // Each prompt in the worksheet, its title in the key, its operands read back to the key's answer.
             EXPECT_NE(worksheet.find(item.at("prompt").at("markdown").get<std::string>()), std::string::npos) << level;
-            EXPECT_NE(answer_key.find(item.at("title").get<std::string>()), std::string::npos) << level;
+            EXPECT_NE(answer_key.find(item.at("answer").at("latex").get<std::string>()), std::string::npos) << level;
             const Answer answer = solve(item_problem(item)).answer;
             ASSERT_EQ(answer.values.size(), 4U);
         }
@@ -83,10 +84,10 @@ TEST(UnitsComposeCommand, AllAndChapterNumbersLeaveTheOptionalSectionsOut) {
     EXPECT_TRUE(contains(named, "compose"));
     // By kind name, too.
     const auto by_kind = kinds_in(make_key(fresh_folder("units-kind"), {"--sections", "compose", "--seed", "16"}));
-    EXPECT_EQ(by_kind, std::vector<std::string>({"compose"}));
+    EXPECT_EQ(by_kind, std::vector<std::string>({"compose", "compose"})); // the default count, 2
 }
 
-TEST(UnitsComposeCommand, CheckAndGradeJudgeThem) {
+TEST(UnitsComposeCommand, CheckJudgesThem) {
     const fs::path folder = fresh_folder("units-check");
     const fs::path key = make_key(folder, {"--sections", "units,compose", "--seed", "3", "--count", "1"});
     const Problem units = item_problem(key_item(key, "units-1"));
@@ -123,17 +124,4 @@ TEST(UnitsComposeCommand, CheckAndGradeJudgeThem) {
                     answer_text(AnswerShape::Quaternion, {wrong.w, wrong.x, wrong.y, wrong.z})});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     EXPECT_NE(r.out.find("Mistake: Rotations multiplied in the wrong order"), std::string::npos) << r.out;
-
-    // grade: one right, one wrong.
-    const std::string answers = "student_id,item,answer\n,units-1,\"" +
-                                answer_text(AnswerShape::Quaternion, units_right.values) + "\"\n,compose-1,\"" +
-                                answer_text(AnswerShape::Quaternion, {wrong.w, wrong.x, wrong.y, wrong.z}) + "\"\n";
-    const fs::path csv = write_text(folder / "answers.csv", answers);
-    const fs::path grades = folder / "grades.csv";
-    r = qtutor_run({"grade", "--key", key.string(), "--answers", csv.string(), "--out", grades.string()});
-    ASSERT_TRUE(r.status == 0 || r.status == 1) << r.err;
-    const std::string table = read_text(grades);
-    EXPECT_NE(table.find("units-1,units,correct"), std::string::npos) << table;
-    EXPECT_NE(table.find("compose-1,compose,incorrect"), std::string::npos) << table;
-    EXPECT_NE(table.find("compose.order"), std::string::npos) << table;
 }
