@@ -556,11 +556,14 @@ TEST(SheetCommand, AHeaderThatIsNotUtf8IsOneLineAndNothingIsWritten) {
 TEST(SheetCommand, EveryHeadingIsOnThePageOfItsFirstExercise) {
     QTUTOR_REQUIRE_TOOL(have_program("pdflatex") && have_program("pdftotext"), "pdflatex and pdftotext");
     const auto& sections = qtutor::generator_spec().sections;
+    // Every section by name: `all` leaves out the optional ones (units, compose).
+    std::string every;
+    for (const auto& section : sections) every += (every.empty() ? "" : ",") + section.slug;
     int headings = 0;
     for (const char* level : {"easy", "medium", "hard"}) {
         for (const char* count : {"1", "2", "3"}) {
             const fs::path out = fresh_folder(std::string("headings-") + level + count);
-            const auto r = sheet({"--sections", "all", "--count", count, "--difficulty", level, "--seed", "3",
+            const auto r = sheet({"--sections", every, "--count", count, "--difficulty", level, "--seed", "3",
                                   "--formats", "pdf", "--out", out.string()});
             ASSERT_EQ(r.status, 0) << r.err;
             for (const char* document : {"worksheet.pdf", "answer-key.pdf"}) {

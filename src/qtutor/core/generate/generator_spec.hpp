@@ -176,8 +176,6 @@ struct DifficultyRange {
     UnitQuaternionRange unit_quaternions;
     AngleInputRange angle_inputs;
     LevelCaps caps;
-};
-
     UnitsRange units;
     ComposeRange compose;
 
