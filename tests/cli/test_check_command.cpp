@@ -323,7 +323,8 @@ TEST(CheckCommand, TheSheetsOwnToleranceIsInEveryItemOnTheWorksheetAndInTheVerdi
     strict.insert(strict.end(), {"--significant-figures", "5", "--angle-tolerance", "0.5"});
     const fs::path key = make_key(folder / "strict", strict);
     const fs::path usual = make_key(folder / "usual", sheet_args);
-    for (const auto& item : json::parse(read_text(key))["variants"][0]["items"]) {
+    const json strict_key = json::parse(read_text(key)); // kept: the loop reads into it
+    for (const auto& item : strict_key["variants"][0]["items"]) {
         EXPECT_EQ(item["check"]["tolerance"]["significant_figures"], 5) << item["id"];
         if (item["kind"] == "angle") {
             EXPECT_EQ(item["check"]["tolerance"]["degrees"], 0.5) << item["id"];
