@@ -24,11 +24,11 @@ constexpr int max_draw_attempts = 20'000;
 // Redraws allowed for one exercise that repeats an earlier one of the sheet.
 constexpr int max_repeat_attempts = 2'000;
 
-// Computes the candidate's answer without steps (solve_answer) and the sign of each
-// value: a candidate that fails (numbers beyond Integer's digit limit, an OverflowError)
-// is found here and redrawn instead of failing later.
-void require_exact_answer(const Problem& candidate) {
-    for (const Number& value : solve_answer(candidate).values) (void)value.sign();
+// The sign of each value of the candidate's answer: a candidate that fails (numbers
+// beyond Integer's digit limit, an OverflowError) is found here and redrawn instead
+// of failing later.
+void require_exact_answer(const Solution& solution) {
+    for (const Number& value : solution.answer.values) (void)value.sign();
 }
 
 void append_key(std::string& key, const Number& n) {
@@ -93,9 +93,11 @@ Problem draw_problem(Kind kind, Difficulty difficulty, const GeneratorSpec& spec
         try {
             auto candidate = candidate_of(kind, form, draw);
             if (!candidate) continue;
-            require_exact_answer(*candidate);
-            // Worked out in full, as the sheet will print it: too heavy for the level, redraw.
-            if (!within_caps(exercise_size(solve(*candidate)), draw.range().caps)) continue;
+            // Worked out in full, as the sheet will print it: once, for both checks.
+            const Solution solution = solve(*candidate);
+            require_exact_answer(solution);
+            // Too heavy for the level: redraw.
+            if (!within_caps(exercise_size(solution), draw.range().caps)) continue;
             return std::move(*candidate);
         } catch (const OverflowError&) {
             // Numbers too large for exact arithmetic: not an exercise for a sheet; redraw.
