@@ -191,7 +191,7 @@ BENCHMARK_CAPTURE(BM_SheetDocument, worksheet_tex, false, DocumentFormat::Latex)
 BENCHMARK_CAPTURE(BM_SheetDocument, answer_key_tex, true, DocumentFormat::Latex);
 
 void BM_AnswerKeyJson(benchmark::State& state) {
-    const SheetInfo info{SheetHeader{"Homework 7", "", "", ""}, 1, "medium", {"product"}, 2};
+    const SheetInfo info{SheetHeader{"Homework 7", "", "", ""}, 1, "medium", {"product"}, 2, {}};
     std::size_t bytes = 0;
     for (auto _ : state) {
         std::ostringstream out;

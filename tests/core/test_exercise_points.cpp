@@ -83,12 +83,12 @@ TEST(ExercisePoints, BadEntriesAreNamed) {
 
 TEST(ExercisePoints, TheMoodleBankNeedsWholePointsForEachBox) {
     const GeneratorSpec& spec = generator_spec();
-    const auto all = resolve_sections({"all"}, spec);
+    const auto all = uniform_plan(resolve_sections({"all"}, spec), 2, Difficulty::Medium);
     EXPECT_EQ(unsplittable_points(parse_points({}, spec), all, spec), std::nullopt);
     EXPECT_EQ(unsplittable_points(parse_points({"36"}, spec), all, spec), std::nullopt);
     // 1 point for every exercise: the first kind that cannot split it is parts (6 shares).
     EXPECT_EQ(unsplittable_points(parse_points({"1"}, spec), all, spec), (std::pair{Kind::Parts, 1}));
-    EXPECT_EQ(unsplittable_points(parse_points({"1"}, spec), resolve_sections({"norm", "dot"}, spec), spec),
+    EXPECT_EQ(unsplittable_points(parse_points({"1"}, spec), uniform_plan(resolve_sections({"norm", "dot"}, spec), 2, Difficulty::Medium), spec),
               std::nullopt);
     EXPECT_EQ(unsplittable_points(parse_points({"product=6"}, spec), all, spec), (std::pair{Kind::Product, 6}));
 }

@@ -60,7 +60,7 @@ std::string schema_errors(const json& document) {
 }
 
 SheetInfo sheet_info(std::uint64_t seed, const std::string& difficulty, int count) {
-    return SheetInfo{sample_header(), seed, difficulty, resolve_sections({"all"}, generator_spec()), count};
+    return SheetInfo{sample_header(), seed, difficulty, resolve_sections({"all"}, generator_spec()), count, {}};
 }
 
 struct TwoStudentKey {

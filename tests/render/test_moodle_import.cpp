@@ -169,7 +169,7 @@ TEST(MoodleImport, EachQuestionsMarkIsTheKeysPoints) {
         for (SolvedExercise& item : tripled.items) item.points *= 3;
         variants.push_back(std::move(tripled));
         std::ostringstream key_text;
-        AnswerKeyWriter key(key_text, SheetInfo{sample_header(), 31, std::string(difficulty_name(difficulty)), {"all"}, 2});
+        AnswerKeyWriter key(key_text, SheetInfo{sample_header(), 31, std::string(difficulty_name(difficulty)), {"all"}, 2, {}});
         for (const SheetVariant& v : variants) key.add(v);
         key.finish();
         const nlohmann::json key_json = nlohmann::json::parse(key_text.str());

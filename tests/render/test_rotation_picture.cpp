@@ -423,7 +423,7 @@ TEST(AnswerKeyPictures, PlannedFilesAreTheFilesWritten) {
          std::vector<std::vector<std::string>>{{"all"}, {"rodrigues"}, {"matrix", "norm"}, {"9.b", "6", "exp"}}) {
         for (const int count : {1, 2, 3}) {
             const auto sections = resolve_sections(names, spec);
-            const auto planned = planned_picture_files(sections, count, spec);
+            const auto planned = planned_picture_files(uniform_plan(sections, count, Difficulty::Medium), spec);
             for (const std::uint64_t seed : {1U, 4U}) {
                 const SheetVariant variant{std::nullopt, seed,
                                            solved_exercises(sections, count, Difficulty::Medium, spec, seed)};

@@ -33,6 +33,9 @@ for level in easy medium hard; do
     --out "$work/optional-$level"
   keys+=("$work/roster-$level/answer-key.json" "$work/one-$level/answer-key.json" "$work/optional-$level/answer-key.json")
 done
+# A sheet from the example plan file, whose key records the plan.
+"$qtutor" sheet -q --plan "$(dirname "$roster")/plan.json" --students "$roster" --formats json --out "$work/plan"
+keys+=("$work/plan/answer-key.json")
 
 # Broken copies: a product that accepts -q, and an angle without its tolerance in degrees.
 python3 - "$work/roster-hard/answer-key.json" "$work" <<'PY'

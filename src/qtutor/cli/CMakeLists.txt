@@ -13,6 +13,7 @@ set(QTUTOR_CLI_SOURCES
   progress.cpp
   roster.cpp
   sheet_command.cpp
+  sheet_plan.cpp
   solve_command.cpp
 )
 

@@ -14,6 +14,7 @@
 #include "qtutor/cli/pdf_compiler.hpp"
 #include "qtutor/cli/progress.hpp"
 #include "qtutor/cli/roster.hpp"
+#include "qtutor/cli/sheet_plan.hpp"
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/generate/exercise_points.hpp"
@@ -78,23 +79,30 @@ private:
 void setup_sheet(CLI::App& app, int* status) {
     auto options = std::make_shared<SheetOptions>();
     CLI::App* sheet = app.add_subcommand("sheet", "Make a homework sheet with its worked answer key, one variant per student");
-    sheet->add_option("--sections", options->sections,
+    CLI::Option* sections = sheet->add_option("--sections", options->sections,
                       "Sections, chapter numbers or kinds, comma-separated (all, norm, 5.c, product, ...)")
         ->delimiter(',')
         ->capture_default_str();
-    sheet->add_option("--count", options->count, "Exercises per section")->check(CLI::Range(1, 50))->capture_default_str();
+    CLI::Option* count = sheet->add_option("--count", options->count, "Exercises per section")->check(CLI::Range(1, max_count_per_section))->capture_default_str();
     add_seed_option(*sheet, options->seed, "Seed: the same seed gives the same sheet")->capture_default_str();
-    sheet->add_option("--difficulty", options->difficulty, "easy, medium or hard")
+    CLI::Option* difficulty = sheet->add_option("--difficulty", options->difficulty, "easy, medium or hard")
         ->check(CLI::IsMember({"easy", "medium", "hard"}))
         ->capture_default_str();
     sheet->add_option("--title", options->title, "Title of the sheet")->capture_default_str();
     sheet->add_option("--school", options->school, "School, printed in the header");
     sheet->add_option("--course", options->course, "Course, printed in the header");
     sheet->add_option("--date", options->date, "Date, printed in the header");
-    sheet->add_option("--points", options->points,
+    CLI::Option* points = sheet->add_option("--points", options->points,
                       "Points: N for every exercise, or KIND=N / SECTION=N, comma-separated "
                       "(default: each kind's own, from 2 for a norm to 9 for a rotated vector)")
         ->delimiter(',');
+    sheet->add_option("--plan", options->plan,
+                      "Plan file (JSON): per section its count, level, points, angles and axes, instead of "
+                      "--sections, --count, --difficulty and --points (doc/SHEETS.md)")
+        ->excludes(sections)
+        ->excludes(count)
+        ->excludes(difficulty)
+        ->excludes(points);
     sheet->add_option("--students", options->students, "Roster CSV with columns id,name: one variant per student");
     add_encoding_option(*sheet, options->encoding, "the roster");
     sheet->add_option("--formats", options->formats, "Output formats: md, tex, pdf, json, html, moodle, practice (practice.html: answer boxes checked "
@@ -133,10 +141,20 @@ int run_sheet(const SheetOptions& options) {
     }
     SheetJobOptions job;
     job.formats = parse_sheet_formats(options.formats);
-    job.sections = resolve_sections(options.sections, generator_spec());
-    job.count_per_section = options.count;
+    if (options.plan.empty()) {
+        job.sections = resolve_sections(options.sections, generator_spec());
+        job.count_per_section = options.count;
+        job.difficulty = *difficulty_from_name(options.difficulty);
+        job.points = parse_points(options.points, generator_spec());
+    } else {
+        SheetPlan plan = read_sheet_plan(options.plan, generator_spec());
+        for (const SectionPlan& section : plan.sections) job.sections.push_back(section.selector);
+        job.count_per_section = plan.count;
+        job.difficulty = plan.difficulty;
+        job.plan = std::move(plan.sections);
+        job.points = std::move(plan.points);
+    }
     job.seed = options.seed;
-    job.difficulty = *difficulty_from_name(options.difficulty);
     if (!options.templates.empty()) job.templates = TemplateSet::from_directory(options.templates);
     if (job.formats.contains(SheetFormat::Pdf)) {
         const std::optional<fs::path> pdflatex = find_pdflatex();
@@ -160,7 +178,6 @@ int run_sheet(const SheetOptions& options) {
     const std::vector<Student> roster = options.students.empty() ? std::vector<Student>{} : read_roster(options.students, options.encoding);
     job.roster_name = options.students;
     job.header = SheetHeader{options.title, options.school, options.course, options.date};
-    job.points = parse_points(options.points, generator_spec());
     job.header.pictures = !options.no_pictures;
     job.header.exam = options.exam;
     job.header.rules.significant_figures = options.significant_figures;

@@ -21,6 +21,7 @@ struct SheetOptions {
     std::string course;
     std::string date;
     std::vector<std::string> points; // --points entries: "3", "product=8"
+    std::string plan; // a plan file: sections, counts, levels, points, angles, axes (instead of the four above)
     std::string students; // roster CSV; empty for one anonymous sheet
     Encoding encoding = Encoding::Utf8; // of the roster
     int pdf_timeout = 60; // seconds pdflatex may take for one PDF

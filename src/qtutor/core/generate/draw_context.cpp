@@ -79,6 +79,7 @@ Vec3 DrawContext::vector() {
 }
 
 Vec3 DrawContext::axis() {
+    m_drew_rotation = true;
     const AxisRange& axes = m_range.axes;
     if (!axes.list.empty()) {
         std::array<std::int64_t, 3> a = pick(m_rng, axes.list);
@@ -105,6 +106,7 @@ Vec3 DrawContext::axis() {
 }
 
 Angle DrawContext::angle(const AngleRange& angles, bool halved) {
+    m_drew_rotation = true;
     std::vector<std::int64_t> candidates;
     if (!angles.degrees.empty()) {
         candidates = angles.degrees;
@@ -137,12 +139,18 @@ Quaternion DrawContext::normalized_integer_quaternion() {
 }
 
 Quaternion DrawContext::unit_quaternion() {
-    if (m_rng.chance(m_range.unit_quaternions.rotation_percent)) {
+    const UnitQuaternionRange& unit = m_range.unit_quaternions;
+    // Inputs stay exact: a rotation with no exact form is redrawn (rotations_only)
+    // or replaced by a normalized quaternion.
+    for (int attempt = 0; attempt < (unit.rotations_only ? max_primitive_attempts : 1); ++attempt) {
+        if (!unit.rotations_only && !m_rng.chance(unit.rotation_percent)) break;
         const Vec3 a = axis();
         const Angle theta = angle(m_range.angles, true);
         Quaternion q = rotation_quaternion(a, theta);
-        // Inputs stay exact: a rotation with no exact form is replaced by a normalized quaternion.
         if (is_exact(q) && !q.vector().is_zero()) return q;
+    }
+    if (unit.rotations_only) {
+        throw Error("none of the angles gives an exact rotation quaternion (60, 90, 120 and 180 do, for example)");
     }
     return normalized_integer_quaternion();
 }

@@ -44,12 +44,17 @@ public:
     // A nonzero integer in [−scalar_max, scalar_max].
     std::int64_t scalar();
 
+    // Whether any draw so far took an axis or an angle: whether a sheet plan's
+    // choice of them reaches the kind.
+    bool drew_rotation() const { return m_drew_rotation; }
+
 private:
     std::int64_t nonzero_integer(std::int64_t max);
     Quaternion normalized_integer_quaternion();
 
     const DifficultyRange& m_range;
     SplitMix64& m_rng;
+    bool m_drew_rotation = false;
 };
 
 // How many of the components are nonzero.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -23,6 +24,34 @@ Problem draw_problem(Kind kind, Difficulty difficulty, const GeneratorSpec& spec
 // A text that is equal for two problems exactly when they are the same exercise
 // (same kind and operands, exact values compared exactly).
 std::string canonical_key(const Problem& problem);
+
+// The most exercises one section of a sheet may have.
+inline constexpr int max_count_per_section = 50;
+
+// One section of a sheet as its plan sets it: how many exercises, at which level,
+// and, for the sections that draw rotations, the angles (whole degrees) and the
+// axes to draw them from instead of the level's. A sheet plan file holds these.
+struct SectionPlan {
+    std::string selector; // as resolve_sections writes it: "norm", "norm:length"
+    int count = 2;
+    Difficulty difficulty = Difficulty::Medium;
+    std::vector<std::int64_t> angles{};
+    std::vector<std::array<std::int64_t, 3>> axes{};
+
+    friend bool operator==(const SectionPlan&, const SectionPlan&) = default;
+};
+
+// The same count and level for every section: what --sections, --count and --difficulty say.
+std::vector<SectionPlan> uniform_plan(const std::vector<std::string>& section_selectors, int count_per_section,
+                                      Difficulty difficulty);
+
+// The exercises of a sheet planned section by section, as the overload below
+// makes them for a uniform plan (the same exercises when the plan is uniform).
+// A section's own angles and axes replace its level's (the level's caps still
+// apply). Throws qtutor::Error as below, and for angles or axes given to a
+// section that draws no rotation, or that no exercise of the level can use.
+std::vector<Exercise> generate_exercises(const std::vector<SectionPlan>& plan, const GeneratorSpec& spec,
+                                         std::uint64_t seed);
 
 // The exercises of a sheet: for each section selector in the given order,
 // count_per_section exercises cycling through its kinds, each with a prompt

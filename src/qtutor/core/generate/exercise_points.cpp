@@ -9,32 +9,30 @@ namespace qtutor {
 
 namespace {
 
-constexpr int max_points = 100;
-
 int points_number(std::string_view text, std::string_view entry) {
     int value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
         throw Error("--points: '" + std::string(entry) + "' is not a number of points, KIND=N or SECTION=N");
     }
-    if (value < 1 || value > max_points) {
+    if (value < 1 || value > max_exercise_points) {
         throw Error("--points: " + std::string(text) + " in '" + std::string(entry) + "' is outside 1 to " +
-                    std::to_string(max_points));
+                    std::to_string(max_exercise_points));
     }
     return value;
 }
 
-void set_points(PointsRule& rule, Kind kind, int points) {
-    for (auto& [k, p] : rule.by_kind) {
+} // namespace
+
+void PointsRule::set(Kind kind, int points) {
+    for (auto& [k, p] : by_kind) {
         if (k == kind) {
             p = points;
             return;
         }
     }
-    rule.by_kind.emplace_back(kind, points);
+    by_kind.emplace_back(kind, points);
 }
-
-} // namespace
 
 int PointsRule::points_for(Kind kind, int kind_default) const {
     for (const auto& [k, p] : by_kind) {
@@ -66,16 +64,16 @@ PointsRule parse_points(const std::vector<std::string>& entries, const Generator
             throw Error("--points: " + std::string(e.what()));
         }
         for (const std::string& selector : selectors) {
-            for (const Kind kind : parse_section_selector(selector, spec).kinds) set_points(rule, kind, points);
+            for (const Kind kind : parse_section_selector(selector, spec).kinds) rule.set(kind, points);
         }
     }
     return rule;
 }
 
-std::optional<std::pair<Kind, int>> unsplittable_points(const PointsRule& rule, const std::vector<std::string>& sections,
+std::optional<std::pair<Kind, int>> unsplittable_points(const PointsRule& rule, const std::vector<SectionPlan>& sections,
                                                          const GeneratorSpec& spec) {
-    for (const std::string& selector : sections) {
-        for (const Kind kind : parse_section_selector(selector, spec).kinds) {
+    for (const SectionPlan& section : sections) {
+        for (const Kind kind : parse_section_selector(section.selector, spec).kinds) {
             const int points = rule.points_for(kind, spec.kind_points(kind));
             if (!splits_into_whole_points(kind_info(kind).answer, points)) return std::pair{kind, points};
         }

@@ -117,6 +117,9 @@ struct UnitQuaternionRange {
     int rotation_percent = 100;
     std::int64_t normalized_max = 2;
     bool normalized_perfect_square = false; // N of that integer quaternion a perfect square
+    // Every unit quaternion a rotation from `axes` and `angles`, never a normalized
+    // one (a sheet plan that chooses the angles or axes sets it).
+    bool rotations_only = false;
 
     friend bool operator==(const UnitQuaternionRange&, const UnitQuaternionRange&) = default;
 };

@@ -5,9 +5,9 @@
 
 namespace qtutor {
 
-std::vector<SolvedExercise> solved_exercises(const std::vector<std::string>& section_slugs, int count_per_section,
-                                             Difficulty difficulty, const GeneratorSpec& spec, std::uint64_t seed) {
-    std::vector<Exercise> exercises = generate_exercises(section_slugs, count_per_section, difficulty, spec, seed);
+namespace {
+
+std::vector<SolvedExercise> solve_all(std::vector<Exercise> exercises, const GeneratorSpec& spec) {
     std::vector<SolvedExercise> solved;
     solved.reserve(exercises.size());
     for (auto& exercise : exercises) {
@@ -16,6 +16,18 @@ std::vector<SolvedExercise> solved_exercises(const std::vector<std::string>& sec
         solved.push_back({std::move(exercise), std::move(solution), spec.kind_points(kind)});
     }
     return solved;
+}
+
+} // namespace
+
+std::vector<SolvedExercise> solved_exercises(const std::vector<SectionPlan>& plan, const GeneratorSpec& spec,
+                                             std::uint64_t seed) {
+    return solve_all(generate_exercises(plan, spec, seed), spec);
+}
+
+std::vector<SolvedExercise> solved_exercises(const std::vector<std::string>& section_slugs, int count_per_section,
+                                             Difficulty difficulty, const GeneratorSpec& spec, std::uint64_t seed) {
+    return solve_all(generate_exercises(section_slugs, count_per_section, difficulty, spec, seed), spec);
 }
 
 } // namespace qtutor

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/generate/generator_spec.hpp"
 #include "qtutor/core/model/exercise.hpp"
 #include "qtutor/core/model/solution.hpp"
@@ -20,6 +21,8 @@ struct SolvedExercise {
 // The exercises generate_exercises makes from these arguments, each with the
 // solution `qtutor solve` gives, in the same order. Throws what
 // generate_exercises and solve throw.
+std::vector<SolvedExercise> solved_exercises(const std::vector<SectionPlan>& plan, const GeneratorSpec& spec,
+                                             std::uint64_t seed);
 std::vector<SolvedExercise> solved_exercises(const std::vector<std::string>& section_slugs, int count_per_section,
                                              Difficulty difficulty, const GeneratorSpec& spec, std::uint64_t seed);
 

@@ -20,6 +20,20 @@ namespace {
 
 using nlohmann::json;
 
+// The sections of a plan file as the sheet drew them (the points are the items').
+json plan_json(const std::vector<SectionPlan>& plan) {
+    json sections = json::array();
+    for (const SectionPlan& section : plan) {
+        json entry{{"section", section.selector},
+                   {"count", section.count},
+                   {"difficulty", std::string(difficulty_name(section.difficulty))}};
+        if (!section.angles.empty()) entry["angles"] = section.angles;
+        if (!section.axes.empty()) entry["axes"] = section.axes;
+        sections.push_back(std::move(entry));
+    }
+    return sections;
+}
+
 // Every value the key writes replaces bytes that are not UTF-8 (a roster in
 // Latin-1) instead of failing halfway through the file.
 std::string dump(const json& value, int indent = -1) {
@@ -111,7 +125,7 @@ json answer_key_item(const SolvedExercise& item, int number, const PrintOptions&
 AnswerKeyWriter::AnswerKeyWriter(std::ostream& out, const SheetInfo& info, const PrintOptions& options)
     : m_out(out), m_options(options), m_rules(info.header.rules) {
     // Written field by field, in this order, so that the variants can follow one by one.
-    const std::vector<std::pair<std::string, json>> fields{
+    std::vector<std::pair<std::string, json>> fields{
         {"schema", "qtutor-answer-key"},
         {"version", answer_key_version},
         {"generator", std::string(program_version)},
@@ -125,6 +139,7 @@ AnswerKeyWriter::AnswerKeyWriter(std::ostream& out, const SheetInfo& info, const
         {"sections", info.sections},
         {"count_per_section", info.count_per_section},
     };
+    if (!info.plan.empty()) fields.emplace_back("plan", plan_json(info.plan));
     m_out << "{\n";
     for (const auto& [key, value] : fields) m_out << "  " << dump(key) << ": " << dump(value) << ",\n";
     m_out << "  \"variants\": [";

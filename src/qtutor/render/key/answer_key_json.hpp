@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "qtutor/core/check/answer_checker.hpp"
+#include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/render/print/expr_printer.hpp"
 #include "qtutor/render/sheet/sheet_documents.hpp"
 
@@ -20,6 +21,7 @@ struct SheetInfo {
     std::string difficulty;            // "easy", "medium", "hard"
     std::vector<std::string> sections; // the section selectors, as resolve_sections gives them
     int count_per_section = 0;
+    std::vector<SectionPlan> plan;     // a plan file's sections, written as "plan" when there is one
 };
 
 // The version of schemas/answer-key.v1.schema.json that the writer follows.

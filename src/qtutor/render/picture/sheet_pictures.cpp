@@ -57,13 +57,12 @@ std::vector<std::pair<std::string, std::string>> picture_files(const SheetVarian
     return files;
 }
 
-std::vector<std::string> planned_picture_files(const std::vector<std::string>& section_selectors, int count_per_section,
-                                               const GeneratorSpec& spec) {
+std::vector<std::string> planned_picture_files(const std::vector<SectionPlan>& sections, const GeneratorSpec& spec) {
     std::vector<std::string> files;
-    for (const std::string& selector : section_selectors) {
-        const SectionSelection selection = parse_section_selector(selector, spec);
+    for (const SectionPlan& section : sections) {
+        const SectionSelection selection = parse_section_selector(section.selector, spec);
         if (selection.kinds.empty()) continue;
-        for (int index = 0; index < count_per_section; ++index) {
+        for (int index = 0; index < section.count; ++index) {
             const Kind kind = selection.kinds[static_cast<std::size_t>(index) % selection.kinds.size()];
             if (kind_info(kind).picture == Picture::Rotation) files.push_back(picture_path(selection.slug + "-" + std::to_string(index + 1)));
         }

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/generate/generator_spec.hpp"
 #include "qtutor/render/sheet/sheet_documents.hpp"
 
@@ -31,10 +32,9 @@ void add_item_pictures(nlohmann::json& document, const SheetVariant& variant, Do
 std::vector<std::pair<std::string, std::string>> picture_files(const SheetVariant& variant);
 
 // The paths picture_files will give for any variant of a sheet of these
-// section selectors (as resolve_sections writes them) and count, known before
-// anything is drawn: generate_exercises cycles through each section's kinds
-// and names the items slug-1, slug-2, ... Throws like parse_section_selector.
-std::vector<std::string> planned_picture_files(const std::vector<std::string>& section_selectors, int count_per_section,
-                                               const GeneratorSpec& spec);
+// sections (their selectors and counts), known before anything is drawn:
+// generate_exercises cycles through each section's kinds and names the items
+// slug-1, slug-2, ... Throws like parse_section_selector.
+std::vector<std::string> planned_picture_files(const std::vector<SectionPlan>& sections, const GeneratorSpec& spec);
 
 } // namespace qtutor

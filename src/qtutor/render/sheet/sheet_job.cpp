@@ -146,7 +146,7 @@ private:
 std::unique_ptr<ClassFile> start_answer_key(const Job& job, const FormatRow& row, SheetSink& sink) {
     const SheetJobOptions& o = job.options;
     const SheetInfo info{o.header, o.seed, std::string(difficulty_name(o.difficulty)), o.sections,
-                         o.count_per_section};
+                         o.count_per_section, o.plan};
     return std::make_unique<StreamedClassFile<AnswerKeyWriter>>(sink.open(row.files[0]), info, o.print);
 }
 
@@ -370,8 +370,14 @@ std::set<SheetFormat> parse_sheet_formats(const std::vector<std::string>& names)
     return formats;
 }
 
+std::vector<SectionPlan> planned_sections(const SheetJobOptions& options) {
+    if (!options.plan.empty()) return options.plan;
+    return uniform_plan(options.sections, options.count_per_section, options.difficulty);
+}
+
 std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOptions& options, SheetSink& sink,
                           const SheetProgress& progress) {
+    const std::vector<SectionPlan> sections = planned_sections(options);
     if (options.formats.contains(SheetFormat::Pdf) && (!options.compile_pdf || (!roster.empty() && !options.join_pdfs))) {
         throw std::invalid_argument("run_sheet_job: pdf needs compile_pdf, and with a roster join_pdfs");
     }
@@ -381,7 +387,7 @@ std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOpti
     }
     const GeneratorSpec& spec = generator_spec();
     if (options.formats.contains(SheetFormat::Moodle)) {
-        if (const auto kind_points = unsplittable_points(options.points, options.sections, spec)) {
+        if (const auto kind_points = unsplittable_points(options.points, sections, spec)) {
             const AnswerShape shape = kind_info(kind_points->first).answer;
             throw Error(fmt::format("--points: a {} exercise worth {} does not split into whole points over the {} "
                                     "answer boxes of its Moodle question; give it a multiple of {}",
@@ -402,7 +408,7 @@ std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOpti
     CompiledPdfs compiled;
     const bool joins_pdfs = options.formats.contains(SheetFormat::Pdf) && !roster.empty(); // the PerRoster pdf rows
     const Job job{options,
-                  linked_pictures ? planned_picture_files(options.sections, options.count_per_section, spec)
+                  linked_pictures ? planned_picture_files(sections, spec)
                                   : std::vector<std::string>{},
                   joins_pdfs ? &compiled : nullptr};
 
@@ -437,7 +443,7 @@ std::size_t run_sheet_job(const std::vector<Student>& roster, const SheetJobOpti
     for (const VariantPlan& plan : plans) {
         SheetVariant variant{
             plan.student, plan.seed,
-            solved_exercises(options.sections, options.count_per_section, options.difficulty, spec, plan.seed)};
+            solved_exercises(sections, spec, plan.seed)};
         for (SolvedExercise& item : variant.items) item.points = options.points.points_for(item.exercise.problem.kind, item.points);
         make_variant(job, plan, variant, runs, sink);
         if (progress) progress(++done, plans.size(), plan.student ? plan.student->id : "sheet");

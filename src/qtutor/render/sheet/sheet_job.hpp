@@ -53,6 +53,10 @@ struct SheetJobOptions {
     int count_per_section = 2;
     std::uint64_t seed = 1;
     Difficulty difficulty = Difficulty::Medium;
+    // A plan file's sections, each with its own count, level, angles and axes; when
+    // not empty it is what the sheet draws, and the three fields above are its
+    // defaults, which the key reports (planned_sections).
+    std::vector<SectionPlan> plan;
     SheetHeader header; // header.pictures: the answer keys draw the rotations
     PointsRule points;  // over the kinds' defaults (content/sections.json)
     PrintOptions print;
@@ -62,6 +66,10 @@ struct SheetJobOptions {
     PdfJoiner join_pdfs;     // required for SheetFormat::Pdf with a roster: the class's PDFs to print
     SheetThreads threads = SheetThreads::parallel;
 };
+
+// What the sheet draws: options.plan, or else each of options.sections with
+// count_per_section exercises at options.difficulty.
+std::vector<SectionPlan> planned_sections(const SheetJobOptions& options);
 
 // Makes the sheet and returns how many files it wrote: one variant per student
 // of the roster, in a folder named by safe_file_name(id), with the exercises
