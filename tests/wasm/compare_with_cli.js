@@ -2,7 +2,9 @@
 // sheet's JSON answer key: core.check(item, answer) must be what `qtutor check
 // --format json` prints, member for member and number for number (its "text"
 // byte for byte what it prints without --format json), and
-// core.steps(item).text what `qtutor solve KIND OPERANDS` prints.
+// core.steps(item).text what `qtutor solve KIND OPERANDS` prints; and
+// core.readAnswer(kind, answer), the homework pages' reading without the key, the
+// reading of check without its label.
 //   node compare_with_cli.js MODULE.js QTUTOR_BINARY answer-key.json
 'use strict';
 const fs = require('fs');
@@ -24,7 +26,7 @@ async function main() {
   const core = await require(path.resolve(modulePath))();
   const key = JSON.parse(fs.readFileSync(keyPath, 'utf8'));
   const items = key.variants[0].items;
-  let compared = 0;
+  let compared = 0, readings = 0;
   for (const item of items) {
     for (const answer of [item.answer.ascii, '[1, 2, 3, 4]', '(1, 2, 3)', '0.5', 'nonsense']) {
       const mine = core.check(item, answer);
@@ -35,6 +37,19 @@ async function main() {
       if (!isDeepStrictEqual(mine, JSON.parse(json))) {
         fail(`check of ${item.id}, answer ${JSON.stringify(answer)}:\nwasm ${JSON.stringify(mine)}\nqtutor ${json}`);
       }
+      // Read with the kind alone (a homework page's preview): the reading of check, unlabelled,
+      // or none when check read it only in a named mistake's shape.
+      const alone = core.readAnswer(item.kind, answer);
+      if (alone.error) fail(`readAnswer of ${item.id}: ${alone.error}`);
+      const inShape = mine.read !== null && mine.read.shape === item.check.shape;
+      if (inShape !== (alone.read !== null) || (!mine.read && alone.message !== mine.message) ||
+          (inShape && (!isDeepStrictEqual(alone.read.value, mine.read.value) || alone.read.shape !== mine.read.shape ||
+                       // parts are labelled part by part ("a = 5, v⃗ = (3, 1, 7)"), the rest in front ("N(q) = 36")
+                       (item.check.shape !== 'parts' && (!mine.read.text.endsWith(alone.read.text) ||
+                                                         !mine.read.ascii.endsWith(alone.read.ascii)))))) {
+        fail(`readAnswer of ${item.id}, answer ${JSON.stringify(answer)}:\n${JSON.stringify(alone)}\ncheck ${JSON.stringify(mine)}`);
+      }
+      ++readings;
       if (mine.verdict !== 'invalid') {
         const printed = qtutor(binary, ['check', '--key', keyPath, '--item', item.id, '--answer', answer]);
         if (text !== printed) fail(`check text of ${item.id}, answer ${JSON.stringify(answer)}:\nwasm\n${text}\nqtutor\n${printed}`);
@@ -46,7 +61,8 @@ async function main() {
     if (steps.text !== solved) fail(`steps of ${item.id}:\nwasm\n${steps.text}\nqtutor solve\n${solved}`);
     if (steps.steps.length === 0 || !solved.includes(steps.steps[0])) fail(`steps of ${item.id}: the first step is not in qtutor solve's`);
   }
-  console.log(`${compared} checks and ${items.length} solutions of ${items.length} items: as the qtutor binary prints them`);
+  if (readings !== compared) fail('not every answer was read with its kind alone');
+  console.log(`${compared} checks, ${readings} readings with the kind alone and ${items.length} solutions of ${items.length} items: as the qtutor binary prints them`);
 }
 
 main().catch((error) => fail(error.stack || String(error)));

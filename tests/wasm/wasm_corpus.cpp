@@ -1,7 +1,7 @@
 // Writes the requests the WebAssembly module is held to, with the native answer to
 // each, one JSON object a line: {"request": TEXT, "response": TEXT}. The requests
 // check answers of every section and level (right, rounded, wrong, the common
-// mistakes, unreadable), read some, show the steps of each item and draw practice
+// mistakes, unreadable), read some (with the item, and with its kind alone), show the steps of each item and draw practice
 // exercises; the responses come from web::call compiled natively, the function the
 // module exports. compare_with_native.js replays them through the module.
 //   wasm_corpus OUT.jsonl
@@ -110,6 +110,7 @@ int main(int argc, char** argv) {
                 for (std::size_t i = 0; i < answers.size(); ++i) {
                     corpus.add({{"call", "check"}, {"item", item}, {"answer", answers[i]}});
                     if (i % 4 == 0) corpus.add({{"call", "read"}, {"item", item}, {"answer", answers[i]}});
+                    if (i % 4 == 1) corpus.add({{"call", "read_answer"}, {"kind", item.at("kind")}, {"answer", answers[i]}});
                 }
                 if (seed <= 2) corpus.add({{"call", "steps"}, {"item", item}});
             }
@@ -124,6 +125,8 @@ int main(int argc, char** argv) {
     // What the API refuses, each with its one line.
     corpus.add({{"call", "check"}, {"answer", "1"}});
     corpus.add({{"call", "frobnicate"}});
+    corpus.add({{"call", "read_answer"}, {"kind", "frobnicate"}, {"answer", "1"}});
+    corpus.add({{"call", "read_answer"}, {"answer", "1"}});
     corpus.add({{"call", "check"}, {"item", {{"id", "x"}}}, {"answer", "1"}});
     corpus.add({{"call", "practice"}, {"sections", "nowhere"}, {"difficulty", "easy"}, {"seed", 1}});
     corpus.add({{"call", "practice"}, {"sections", "norm"}, {"difficulty", "easy"}, {"seed", "18446744073709551615"}});

@@ -3,6 +3,7 @@
 //
 //   const core = await createQtutorCore();           // node: require('./qtutor-core.js')()
 //   core.read(item, '[4, 3, 4, 7]')   → {read: {shape, text, ascii, latex, value}} ("Read as: …")
+//   core.readAnswer('product', '[4, 3, 4, 7]') → the same with no key item (homework pages)
 //   core.check(item, '[4, 3, 4, 7]')  → the report of `qtutor check --format json`, and its text
 //   core.steps(item)                  → {steps: [...], text, solution}, as `qtutor solve` shows them
 //   core.practice('norm', 'easy', 7)  → {exercises: [{item, prompt, prompt_latex}]}
@@ -36,6 +37,9 @@ Module['callText'] = function (requestText) {
 
 Module['read'] = function (item, answer) {
   return JSON.parse(Module['callText'](qtutorRequest('read', item, {answer: answer})));
+};
+Module['readAnswer'] = function (kind, answer) {
+  return JSON.parse(Module['callText'](qtutorRequest('read_answer', undefined, {kind: kind, answer: answer})));
 };
 Module['check'] = function (item, answer) {
   return JSON.parse(Module['callText'](qtutorRequest('check', item, {answer: answer})));

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdint>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "qtutor/core/generate/solved_exercises.hpp"
 #include "qtutor/core/input/answer_reader.hpp"
 #include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/model/kind.hpp"
 #include "qtutor/core/solve/solve.hpp"
 #include "qtutor/render/key/answer_key_json.hpp"
 #include "qtutor/render/key/answer_key_reader.hpp"
@@ -70,14 +72,32 @@ std::string answer_of(const json& request) {
     return answer;
 }
 
+// The response of read and read_answer: the reading with its LaTeX, or why it cannot be read.
+json reading_json(const ReadAnswer& read, const Answer& expected) {
+    if (const auto* bad = std::get_if<InvalidAnswer>(&read)) {
+        return {{"read", nullptr}, {"message", bad->message}, {"position", bad->position}};
+    }
+    const StudentAnswer& answer = std::get<StudentAnswer>(read);
+    json out = {{"read", read_json(answer, expected)}};
+    out["read"]["latex"] = print(read_expression(answer, expected), Syntax::Latex);
+    return out;
+}
+
 json read_call(const json& request) {
     const ReadItem read = read_item(request);
     const CheckResult result = check_answer(read.checkable.solution, answer_of(request), read.checkable.policy());
-    const json report = check_result_json(result, read.checkable.solution, false);
-    if (!result.read) return {{"read", nullptr}, {"message", report["message"]}, {"position", report["position"]}};
-    json out = {{"read", report["read"]}};
-    out["read"]["latex"] = print(read_expression(*result.read, read.checkable.expected()), Syntax::Latex);
-    return out;
+    if (!result.read) return reading_json(InvalidAnswer{result.message, result.position}, read.checkable.expected());
+    return reading_json(*result.read, read.checkable.expected());
+}
+
+// An answer read with no key: in the shape of the kind's answers, unlabelled (the
+// label comes from the solved answer, which a homework page does not carry).
+json read_answer_call(const json& request) {
+    const std::string name = text_member(request, "kind");
+    const std::optional<Kind> kind = kind_from_name(name);
+    if (!kind) throw Error(fmt::format("unknown kind '{}'", name));
+    const AnswerShape shape = kind_info(*kind).answer;
+    return reading_json(read_answer(answer_of(request), shape), Answer{shape, {}, {}, {}});
 }
 
 json check_call(const json& request) {
@@ -145,10 +165,11 @@ json dispatch(const json& request) {
     if (!request.is_object()) throw Error("the request must be a JSON object with a \"call\"");
     const std::string name = text_member(request, "call");
     if (name == "read") return read_call(request);
+    if (name == "read_answer") return read_answer_call(request);
     if (name == "check") return check_call(request);
     if (name == "steps") return steps_call(request);
     if (name == "practice") return practice_call(request);
-    throw Error(fmt::format("unknown call '{}' (read, check, steps or practice)", name));
+    throw Error(fmt::format("unknown call '{}' (read, read_answer, check, steps or practice)", name));
 }
 
 std::string error_json(std::string message) {

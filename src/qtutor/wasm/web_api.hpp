@@ -16,6 +16,11 @@ namespace qtutor::web {
 //       → {"read": {shape, text, ascii, latex, value}} as `qtutor check` reads the
 //         answer ("Read as: …"), or {"read": null, "message", "position"} when it
 //         cannot be read
+//   {"call": "read_answer", "kind": KIND, "answer": TEXT}
+//       → the same, with no key: read in the shape of KIND's answers ("product": a
+//         quaternion) and unlabelled ("[4, 3, 4, 7]", not "q₁q₂ = …"), for the
+//         homework worksheets, which carry no answers; an answer of another shape
+//         cannot be read (check reads one that a named mistake has)
 //   {"call": "check", "item": ITEM, "answer": TEXT}
 //       → what `qtutor check --format json` prints (student null), and "text",
 //         what it prints without --format json
@@ -27,7 +32,7 @@ namespace qtutor::web {
 //         per section (sections, chapter numbers or kinds, as `qtutor practice
 //         --sections` reads them), its item as the key writes it; a seed above
 //         2⁵³ may be given as a decimal string
-// Anything refused (a request that is not JSON, an unknown call, an item that is
+// Anything refused (a request that is not JSON, an unknown call or kind, an item that is
 // not one qtutor wrote, an unknown section) gives {"error": "one line"}; nothing throws.
 std::string call(std::string_view request);
 

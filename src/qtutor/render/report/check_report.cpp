@@ -125,6 +125,14 @@ Expr read_expression(const StudentAnswer& read, const Answer& expected) {
     return value;
 }
 
+json read_json(const StudentAnswer& read, const Answer& expected, const PrintOptions& options) {
+    const Expr shown = read_expression(read, expected);
+    return {{"shape", answer_shape_name(read.shape)},
+            {"text", print(shown, Syntax::Unicode, options)},
+            {"ascii", print(shown, Syntax::Ascii, options)},
+            {"value", value_json(read)}};
+}
+
 std::string render_check_text(const CheckResult& result, const Solution& solution, bool show_steps,
                               const PrintOptions& options) {
     std::string out;
@@ -161,15 +169,7 @@ json check_result_json(const CheckResult& result, const Solution& solution, bool
     json notes = json::array();
     for (const auto& note : result.notes) notes.push_back(text_json(note));
     out["notes"] = std::move(notes);
-    if (result.read) {
-        const Expr read = read_expression(*result.read, solution.answer);
-        out["read"] = {{"shape", answer_shape_name(result.read->shape)},
-                       {"text", print(read, Syntax::Unicode, options)},
-                       {"ascii", print(read, Syntax::Ascii, options)},
-                       {"value", value_json(*result.read)}};
-    } else {
-        out["read"] = nullptr;
-    }
+    out["read"] = result.read ? read_json(*result.read, solution.answer, options) : json(nullptr);
     if (result.verdict == Verdict::Invalid) {
         out["message"] = result.message;
         out["position"] = result.position;

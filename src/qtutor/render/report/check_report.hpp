@@ -30,6 +30,10 @@ std::string score_decimal(double score);
 // with the digits written. Throws std::logic_error for a result without a reading.
 Expr read_expression(const StudentAnswer& read, const Answer& expected);
 
+// How the answer was read, as JSON: {shape, text, ascii, value}, text and ascii
+// being read_expression printed (the "read" member of check_result_json).
+nlohmann::json read_json(const StudentAnswer& read, const Answer& expected, const PrintOptions& options = {});
+
 // The result for the terminal: "Read as: …", "Verdict: …", "Score: 1/4 (0.25)",
 // the components with ✓/✗, the named mistake and the notes with their feedback
 // (wrapped at 80 columns), and with show_steps the worked solution (render_text).
