@@ -2,6 +2,11 @@
 # `qtutor sheet` runs from anywhere; `--templates DIR` overrides them file by file.
 set(QTUTOR_TEMPLATE_FILES
   html/answer-key.mustache
+  html/answer-preview.mustache
+  html/answer-style.mustache
+  html/homework-csv.mustache
+  html/homework-script.mustache
+  html/homework-style.mustache
   html/practice-script.mustache
   html/practice-style.mustache
   html/practice.mustache

@@ -105,6 +105,7 @@ set_tests_properties(practice_tmux PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 find_package(valijson REQUIRED)
 set(QTUTOR_TEST_DOCUMENTS_SOURCES
   render/test_answer_key_json.cpp
+  render/test_homework_page.cpp
   render/test_html_documents.cpp
   render/test_matrix_spacing.cpp
   render/test_prompt_renderer.cpp
@@ -117,7 +118,7 @@ set(QTUTOR_TEST_DOCUMENTS_SOURCES
 add_executable(test_documents ${QTUTOR_TEST_DOCUMENTS_SOURCES})
 target_include_directories(test_documents PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(test_documents PRIVATE "QTUTOR_SCHEMA_DIR=\"${PROJECT_SOURCE_DIR}/schemas\"")
-target_link_libraries(test_documents PRIVATE qtutor_render valijson GTest::gtest_main qtutor_warnings)
+target_link_libraries(test_documents PRIVATE qtutor_render qtutor_web_module valijson GTest::gtest_main qtutor_warnings)
 gtest_discover_tests(test_documents DISCOVERY_TIMEOUT 60)
 
 # The HTML answer key as a reader sees it: the real binary writes it, headless
@@ -127,7 +128,8 @@ add_executable(test_html_browser cli/test_html_browser.cpp support/latex_compile
                                  support/scratch_folder.cpp)
 target_include_directories(test_html_browser PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(test_html_browser PRIVATE "QTUTOR_BINARY=\"$<TARGET_FILE:qtutor>\""
-                                                     "QTUTOR_ARTIFACT_DIR=\"${CMAKE_BINARY_DIR}/artifacts\"")
+                                                     "QTUTOR_ARTIFACT_DIR=\"${CMAKE_BINARY_DIR}/artifacts\""
+                                                     "QTUTOR_WEB_MODULE_BUILT=$<BOOL:${QTUTOR_WEB_MODULE}>")
 target_link_libraries(test_html_browser PRIVATE GTest::gtest_main qtutor_warnings)
 add_dependencies(test_html_browser qtutor)
 gtest_discover_tests(test_html_browser DISCOVERY_TIMEOUT 60)
@@ -198,6 +200,11 @@ if(QTUTOR_WEB_MODULE)
   add_test(NAME practice_page_browser
            COMMAND "${QTUTOR_DEBIAN_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/practice_page_test.py" "$<TARGET_FILE:qtutor>")
   set_tests_properties(practice_page_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # The HTML worksheet as homework: two students' pages in one browser, answers typed,
+  # kept and downloaded as CSV, graded by `qtutor grade` as `qtutor check` judges them.
+  add_test(NAME homework_page_browser
+           COMMAND "${QTUTOR_DEBIAN_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/homework_page_test.py" "$<TARGET_FILE:qtutor>")
+  set_tests_properties(homework_page_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 # The WebAssembly module against the native program (tests/wasm/CMakeLists.txt).

@@ -123,7 +123,12 @@ Rendered load(const fs::path& page, const std::string& stem) {
     return {read_all(page), result.out};
 }
 
-void expect_math_rendered(const Rendered& rendered) {
+// KaTeX's script and the page's own; a worksheet also carries the WebAssembly
+// module for its answer boxes' "Read as" when the program was built with it.
+constexpr std::size_t key_scripts = 2;
+constexpr std::size_t worksheet_scripts = QTUTOR_WEB_MODULE_BUILT ? 3 : 2;
+
+void expect_math_rendered(const Rendered& rendered, std::size_t scripts) {
     const std::size_t formulas = count_of(without_code(rendered.page), "<span class=\"math\">");
     ASSERT_GT(formulas, 10u);
     ASSERT_TRUE(rendered.dom.find("</html>") != std::string::npos) << rendered.dom.substr(0, 500);
@@ -137,9 +142,9 @@ void expect_math_rendered(const Rendered& rendered) {
     EXPECT_EQ(text.find('$'), std::string::npos) << text;
     EXPECT_EQ(text.find("\\frac"), std::string::npos) << text;
     EXPECT_EQ(text.find('\\'), std::string::npos) << text; // no TeX command left unrendered
-    // The title is text: the page holds KaTeX's script and its own, nothing more.
+    // The title is text: the page holds its scripts, nothing more.
     EXPECT_NE(text.find(hostile_title), std::string::npos);
-    EXPECT_EQ(count_of(rendered.dom, "<script"), 2u);
+    EXPECT_EQ(count_of(rendered.dom, "<script"), scripts);
 }
 
 } // namespace
@@ -148,7 +153,7 @@ TEST(HtmlInChromium, AnswerKeyMathIsRenderedByKatexAndKeptAsAScreenshot) {
     QTUTOR_REQUIRE_TOOL(chromium(), "chromium");
     const fs::path sheet = write_sheet("html-key");
     const Rendered key = load(sheet / "answer-key.html", "key-dom");
-    expect_math_rendered(key);
+    expect_math_rendered(key, key_scripts);
     // Every exercise's steps are there, open, and fold.
     EXPECT_EQ(count_of(key.dom, "<article class=\"exercise\""), count_of(key.page, "<article class=\"exercise\""));
     EXPECT_GT(count_of(key.dom, "<details class=\"steps\" open=\"\">"), 10u);
@@ -221,7 +226,7 @@ TEST(HtmlInChromium, WorksheetMathIsRenderedByKatex) {
     QTUTOR_REQUIRE_TOOL(chromium(), "chromium");
     const fs::path sheet = write_sheet("html-worksheet");
     const Rendered worksheet = load(sheet / "worksheet.html", "worksheet-dom");
-    expect_math_rendered(worksheet);
+    expect_math_rendered(worksheet, worksheet_scripts);
     EXPECT_EQ(worksheet.dom.find("class=\"steps\""), std::string::npos);
 }
 
@@ -250,4 +255,33 @@ TEST(HtmlSheet, EachStudentGetsPagesWithTheirNameEscapedAndNothingIsOverwritten)
     EXPECT_EQ(unknown.status, 2);
     EXPECT_NE(unknown.err.find("unknown format 'htm'"), std::string::npos) << unknown.err;
     EXPECT_FALSE(fs::exists(folder / "x"));
+}
+
+TEST(HtmlInChromium, APrintedWorksheetKeepsItsAnswerBoxesAndLeavesOutTheHandIn) {
+    QTUTOR_REQUIRE_TOOL(chromium(), "chromium");
+    const auto pdftotext = qtutor::testing::find_on_path("pdftotext");
+    QTUTOR_REQUIRE_TOOL(pdftotext, "pdftotext");
+    const fs::path sheet = write_sheet("html-print-worksheet");
+    const std::string page = read_all(sheet / "worksheet.html");
+    const std::size_t exercises = count_of(page, "<article class=\"exercise\"");
+    ASSERT_GT(exercises, 10u);
+    ASSERT_EQ(count_of(page, "name=\"answer\""), exercises);
+    const fs::path pdf = sheet / "worksheet.pdf";
+    const auto print = run_chromium(sheet / "worksheet.html", {"--print-to-pdf=" + pdf.string(), "--no-pdf-header-footer"},
+                                    "print-worksheet");
+    ASSERT_EQ(print.status, 0) << print.err;
+    const auto text = run_process(pdftotext->string(), {pdf.string(), "-"});
+    ASSERT_EQ(text.status, 0) << text.err;
+    const std::string printed = single_spaced(text.out);
+    // Every exercise with its answer box's label, in order; the browser's part left out.
+    std::size_t at = 0;
+    for (std::size_t i = 1; i <= exercises; ++i) {
+        at = printed.find("Exercise " + std::to_string(i) + " ", at);
+        ASSERT_NE(at, std::string::npos) << "exercise " << i << " is not printed";
+        const std::size_t next = printed.find("Exercise " + std::to_string(i + 1) + " ", at);
+        EXPECT_NE(printed.substr(at, next - at).find("Answer"), std::string::npos) << "exercise " << i << " has no answer box";
+    }
+    for (const char* left_out : {"Download my answers", "Hand in", "Your answers stay in this browser"}) {
+        EXPECT_EQ(printed.find(left_out), std::string::npos) << left_out;
+    }
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -24,6 +25,13 @@ inline SheetVariant make_variant(Difficulty difficulty, std::uint64_t seed, int 
     const GeneratorSpec& spec = generator_spec();
     return SheetVariant{std::move(student), seed,
                         solved_exercises(resolve_sections(sections, spec), count_per_section, difficulty, spec, seed)};
+}
+
+// How many times `what` stands in `text`, not overlapping.
+inline std::size_t count_of(const std::string& text, const std::string& what) {
+    std::size_t count = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++count;
+    return count;
 }
 
 inline SheetHeader sample_header() { return SheetHeader{"Quaternions: homework 3", "Springfield High", "Math 101", "2024-05-01"}; }

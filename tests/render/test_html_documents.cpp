@@ -19,6 +19,7 @@
 #include "support/latex_compile.hpp"
 
 using namespace qtutor;
+using qtutor::testing::count_of;
 using qtutor::testing::make_variant;
 using qtutor::testing::sample_header;
 
@@ -29,12 +30,6 @@ namespace {
 // The name the HTML documents must show as text, never run.
 const std::string hostile_html = "<script>alert(1)</script> & \"Tom's\"";
 const std::string hostile_html_escaped = "&lt;script&gt;alert(1)&lt;/script&gt; &amp; &quot;Tom&#39;s&quot;";
-
-std::size_t count_of(const std::string& text, const std::string& what) {
-    std::size_t count = 0;
-    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++count;
-    return count;
-}
 
 // The page without the contents of its <script> and <style> elements: the
 // markup qtutor wrote around KaTeX. (A std::regex over the 600 kB of inline
@@ -170,17 +165,21 @@ TEST(HtmlDocuments, HostileTextIsShownAsTextNeverAsMarkup) {
     header.school = hostile_html;
     const SheetVariant variant =
         make_variant(Difficulty::Easy, 7, 1, Student{"id\"><b>1", hostile_html}, {"norm", "rotation", "matrix"});
-    for (const std::string& page : {render_worksheet(header, variant, DocumentFormat::Html, templates),
-                                    render_answer_key(header, variant, DocumentFormat::Html, templates)}) {
+    const std::string worksheet = render_worksheet(header, variant, DocumentFormat::Html, templates);
+    const std::string key = render_answer_key(header, variant, DocumentFormat::Html, templates);
+    for (const std::string* shown : {&worksheet, &key}) {
+        const std::string& page = *shown;
         EXPECT_EQ(page.find("<script>alert"), std::string::npos);
         EXPECT_EQ(page.find("Tom's"), std::string::npos);
         EXPECT_EQ(page.find("\"><b>"), std::string::npos);
         EXPECT_NE(page.find("<h1>" + hostile_html_escaped), std::string::npos);
-        // <title> (title and student), <h1>, the header line (school), the student's name.
-        EXPECT_EQ(count_of(page, hostile_html_escaped), 5u);
+        // <title> (title and student), <h1>, the header line (school), the student's name;
+        // in the worksheet also its storage key (data-storage-key, which names the title).
+        EXPECT_EQ(count_of(page, hostile_html_escaped), shown == &worksheet ? 6u : 5u);
         EXPECT_NE(page.find("id&quot;&gt;&lt;b&gt;1"), std::string::npos);
         EXPECT_NE(page.find("<title>" + hostile_html_escaped), std::string::npos);
-        EXPECT_EQ(count_of(page, "<script>"), 2u); // KaTeX and the page's own
+        // KaTeX and the page's own, and in the worksheet the module of its answer boxes when built in.
+        EXPECT_EQ(count_of(page, "<script>"), shown == &worksheet && practice_pages_available() ? 3u : 2u);
         EXPECT_EQ(count_of(page, "<b>"), 0u);
     }
 }

@@ -23,18 +23,13 @@
 
 using namespace qtutor;
 using qtutor::testing::hostile_name;
+using qtutor::testing::count_of;
 using qtutor::testing::make_variant;
 using qtutor::testing::sample_header;
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::size_t count_of(const std::string& text, const std::string& what) {
-    std::size_t count = 0;
-    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++count;
-    return count;
-}
 
 // A fresh folder of template files for one test.
 fs::path template_folder(const std::string& name, const std::vector<std::pair<std::string, std::string>>& files) {
@@ -314,7 +309,10 @@ TEST(SheetDocuments, AnExamWorksheetHasTheInstructionsAndNoRules) {
 
 TEST(TemplateSet, BuiltInTemplatesParseAndAreListed) {
     const TemplateSet templates = TemplateSet::built_in();
-    const std::vector<std::string> expected{"html/answer-key.mustache", "html/practice-script.mustache",
+    const std::vector<std::string> expected{"html/answer-key.mustache", "html/answer-preview.mustache",
+                                            "html/answer-style.mustache", "html/homework-csv.mustache",
+                                            "html/homework-script.mustache", "html/homework-style.mustache",
+                                            "html/practice-script.mustache",
                                             "html/practice-style.mustache", "html/practice.mustache",
                                             "html/script.mustache",     "html/style.mustache",
                                             "html/worksheet.mustache",  "md/answer-key.mustache",   "md/class-key.mustache",

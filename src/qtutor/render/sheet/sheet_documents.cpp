@@ -267,6 +267,14 @@ std::string script_json(const json& value) {
     return out;
 }
 
+// The localStorage entry of a page's answers, one per page, sheet and variant:
+// "qtutor-practice:TITLE:STUDENT:SEED" (or qtutor-homework:), so that two
+// students' pages opened in one browser never share their answers.
+std::string storage_key(std::string_view page, const SheetHeader& header, const SheetVariant& variant) {
+    return "qtutor-" + std::string(page) + ":" + header.title + ":" + (variant.student ? variant.student->id : "") + ":" +
+           std::to_string(variant.seed);
+}
+
 } // namespace
 
 const char* const practice_pages_unavailable =
@@ -288,16 +296,22 @@ std::string render_practice_page(const SheetHeader& header, const SheetVariant& 
         }
     }
     // The page's progress in localStorage, one entry per sheet and variant.
-    data["storage_key"] = "qtutor-practice:" + header.title + ":" + (variant.student ? variant.student->id : "") + ":" +
-                          std::to_string(variant.seed);
+    data["storage_key"] = storage_key("practice", header, variant);
     data["web_module_script"] = std::string(web_module::script());
     return templates.render("html/practice.mustache", data, escape_for(DocumentFormat::Html));
 }
 
 std::string render_worksheet(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
                              const TemplateSet& templates, const PrintOptions& options) {
-    return templates.render(template_name(format, "worksheet"),
-                            variant_data(header, variant, Document::Worksheet, format, options), escape_for(format));
+    json data = variant_data(header, variant, Document::Worksheet, format, options);
+    if (format == DocumentFormat::Html) {
+        // Homework in the browser: answer boxes kept in localStorage, the module (when
+        // built in) for their "Read as", and no answer of the key anywhere.
+        data["storage_key"] = storage_key("homework", header, variant);
+        data["has_web_module"] = practice_pages_available();
+        if (practice_pages_available()) data["web_module_script"] = std::string(web_module::script());
+    }
+    return templates.render(template_name(format, "worksheet"), data, escape_for(format));
 }
 
 std::string render_answer_key(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,

@@ -44,8 +44,13 @@ enum class DocumentFormat { Markdown, Latex, Html };
 // The worksheet of a variant (md/, tex/ or html/worksheet.mustache):
 // header, name, student id and score lines, then the exercises grouped by
 // section with the section's rule, numbered 1..n, each with its points and
-// prompt. Same inputs give the same bytes. Throws qtutor::Error for a template
-// problem or an unknown section slug, std::out_of_range for an unknown prompt.
+// prompt. The HTML worksheet is also homework in the browser: an answer box per
+// exercise (input[name=answer] in article[data-id]) kept in localStorage under the
+// variant's storage key, "Read as" through the WebAssembly module when the program
+// has it (practice_pages_available()), and Download my answers (the CSV of `qtutor
+// grade`); it carries no answer, verdict or key. Same inputs give the same bytes.
+// Throws qtutor::Error for a template problem or an unknown section slug,
+// std::out_of_range for an unknown prompt.
 std::string render_worksheet(const SheetHeader& header, const SheetVariant& variant, DocumentFormat format,
                              const TemplateSet& templates, const PrintOptions& options = {});
 
