@@ -22,50 +22,10 @@ import re
 import shutil
 import subprocess
 import sys
-import tempfile
 import time
 
-failures = []
-
-
-def fail(message):
-    failures.append(message)
-    print("FAIL: " + message, file=sys.stderr)
-
-
-def skip(message):
-    if os.environ.get("CI"):
-        print(f"FAIL: {message} in CI (scripts/install-deps --tests)", file=sys.stderr)
-        sys.exit(1)
-    print("SKIP: " + message)
-    sys.exit(77)
-
-
-try:
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
-    from selenium.webdriver.common.by import By
-    from selenium.webdriver.common.keys import Keys
-    from selenium.webdriver.support.ui import WebDriverWait
-except ImportError:
-    skip("python3-selenium is not installed")
-
-CHROMIUM = shutil.which("chromium")
-DRIVER = shutil.which("chromedriver")
-if not CHROMIUM or not DRIVER:
-    skip("chromium or chromedriver (chromium-driver) is not installed")
-
-
-def version(program):
-    out = subprocess.run([program, "--version"], capture_output=True, text=True).stdout
-    found = re.search(r"\b(\d+\.\d+\.\d+\.\d+)\b", out)
-    return found.group(1) if found else None
-
-
-if version(CHROMIUM) != version(DRIVER):
-    print(f"FAIL: chromium {version(CHROMIUM)} and chromedriver {version(DRIVER)} differ "
-          "(install both from Debian: chromium, chromium-driver)", file=sys.stderr)
-    sys.exit(1)
+from browser_support import (By, Keys, WebDriverWait, decimal_answer, fail, requested_urls, run_in_scratch,
+                             start_chromium, type_answer, wait_ready, wrong_answer)
 
 QTUTOR = sys.argv[1]
 
@@ -81,50 +41,8 @@ def qtutor(*args):
     return out
 
 
-def decimal(value):
-    text = f"{value:.6f}".rstrip("0")
-    return text + "0" if text.endswith(".") else text
-
-
-def decimal_answer(value, shape):
-    """The answer written in decimals, from the key's numeric value."""
-    if shape in ("scalar", "angle"):
-        return decimal(value)
-    if shape == "quaternion":
-        return "[" + ", ".join(decimal(v) for v in value) + "]"
-    if shape == "vector":
-        return "(" + ", ".join(decimal(v) for v in value) + ")"
-    if shape == "parts":
-        return f"a = {decimal(value['real'])}, v = (" + ", ".join(decimal(v) for v in value["vector"]) + ")"
-    if shape == "matrix":
-        return "[" + ", ".join("[" + ", ".join(decimal(v) for v in row) + "]" for row in value) + "]"
-    raise ValueError("unknown shape " + shape)
-
-
-def wrong_answer(value, shape):
-    """The decimal answer with its first component one more: wrong, or partly right."""
-    if shape in ("scalar", "angle"):
-        return decimal_answer(value + 1, shape)
-    if shape == "parts":
-        return decimal_answer({"real": value["real"] + 1, "vector": value["vector"]}, shape)
-    if shape == "matrix":
-        return decimal_answer([[value[0][0] + 1] + value[0][1:]] + value[1:], shape)
-    return decimal_answer([value[0] + 1] + list(value[1:]), shape)
-
-
 def count_steps(steps):
     return sum(1 + count_steps(s.get("steps", [])) for s in steps)
-
-
-def main():
-    work = tempfile.mkdtemp(prefix="qtutor-practice-test-")
-    try:
-        run(work)
-    finally:
-        shutil.rmtree(work, ignore_errors=True)
-    if failures:
-        print(f"{len(failures)} failure(s)", file=sys.stderr)
-        sys.exit(1)
 
 
 def run(work):
@@ -158,24 +76,12 @@ def run(work):
     if "Practice <b>" in html:
         fail("the title is not escaped")
 
-    options = webdriver.ChromeOptions()
-    options.binary_location = CHROMIUM
-    for argument in ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                     "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                     "--no-first-run", "--window-size=1100,1400", "--user-data-dir=" + os.path.join(work, "profile")]:
-        options.add_argument(argument)
-    options.set_capability("goog:loggingPrefs", {"performance": "ALL"})
-    driver = webdriver.Chrome(service=Service(DRIVER), options=options)
+    driver = start_chromium(os.path.join(work, "profile"))
     try:
-        driver.get_log("performance")  # the browser's own start (its new-tab page), before the page
         started = time.monotonic()
         drive(driver, page, items, key_path)
         print(f"the page driven in {time.monotonic() - started:.1f} s, of which {native_seconds[0]:.1f} s in qtutor check and solve")
-        requests = []
-        for entry in driver.get_log("performance"):
-            message = json.loads(entry["message"])["message"]
-            if message["method"] == "Network.requestWillBeSent":
-                requests.append(message["params"]["request"]["url"])
+        requests = requested_urls(driver)
         # chrome:// is the browser's own (its favicons, new-tab page), no network.
         others = [url for url in requests
                   if url != "file://" + page and not url.startswith("data:") and not url.startswith("chrome://")]
@@ -189,16 +95,6 @@ def run(work):
     finally:
         driver.quit()
     print(f"{len(items)} exercises of {len(sections)} sections checked in Chromium against qtutor check and solve")
-
-
-def wait_ready(driver):
-    WebDriverWait(driver, 30).until(lambda d: d.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "true")
-
-
-def type_answer(field, text):
-    field.send_keys(Keys.CONTROL, "a")
-    field.send_keys(Keys.DELETE)
-    field.send_keys(text)
 
 
 def verdict_of(article):
@@ -308,4 +204,4 @@ def drive(driver, page, items, key_path):
 
 
 if __name__ == "__main__":
-    main()
+    run_in_scratch("qtutor-practice-test-", run)
