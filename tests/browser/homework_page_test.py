@@ -214,8 +214,9 @@ def drive(driver, pages, items_of):
 
 def download(driver, page, student, folder, before):
     """Presses Download my answers (keyboard) and returns the CSV file it saved."""
-    driver.get("file://" + page)
-    wait_ready(driver)
+    if driver.current_url != "file://" + page:
+        driver.get("file://" + page)
+        wait_ready(driver)
     button = driver.find_element(By.CSS_SELECTOR, "button[data-action=download]")
     button.send_keys(Keys.ENTER)
     deadline = time.monotonic() + 20
