@@ -19,9 +19,9 @@ namespace {
 
 using Json = nlohmann::json;
 
-constexpr std::array<std::string_view, 14> all_placeholders{"q",     "q1",    "q2",     "a",     "b",
+constexpr std::array<std::string_view, 15> all_placeholders{"q",     "q1",    "q2",     "a",     "b",
                                                              "real",  "v",     "axis",   "angle", "units",
-                                                             "axis1", "angle1", "axis2", "angle2"};
+                                                             "axis1", "angle1", "axis2", "angle2", "matrix"};
 
 // Kinds whose single drawn quaternion the generators can make perfect-square.
 constexpr std::array<Kind, 3> perfect_square_kinds{Kind::Length, Kind::Normalize, Kind::Inverse};
@@ -410,6 +410,7 @@ std::string_view placeholder_of_operand(std::string_view usage_name) {
     if (usage_name == "ANGLE1") return "angle1";
     if (usage_name == "AXIS2") return "axis2";
     if (usage_name == "ANGLE2") return "angle2";
+    if (usage_name == "M") return "matrix";
     throw std::logic_error("unknown operand name in a usage string: " + std::string(usage_name));
 }
 

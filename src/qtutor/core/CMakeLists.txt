@@ -48,6 +48,7 @@ set(QTUTOR_CORE_SOLVE_SOURCES
   solve/rotation_quaternion.cpp
   solve/compose.cpp
   solve/units.cpp
+  solve/from_matrix.cpp
 )
 
 set(QTUTOR_CORE_INPUT_SOURCES

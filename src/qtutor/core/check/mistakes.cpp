@@ -75,6 +75,9 @@ constexpr auto keys = std::to_array<std::string_view>({
     "units.commuted",
     "compose.order",
     "compose.added_angles",
+    "from_matrix.transposed",
+    "from_matrix.not_divided",
+    "from_matrix.root_not_halved",
 });
 
 using solvers::values_of;
@@ -373,6 +376,30 @@ void compose_mistakes(Collector& c, const Problem& p) {
     const Angle sum = Angle::from_degrees(p.angle->degrees + p.angle2->degrees);
     c.add("compose.added_angles", [&] { return values_of(rotation_quaternion(*p.axis2, sum)); });
     c.add("compose.added_angles", [&] { return values_of(rotation_quaternion(*p.axis, sum)); });
+}
+
+void from_matrix_mistakes(Collector& c, const Problem& p) {
+    const Matrix3& r = *p.matrix;
+    const int branch = shepperd_branch(r);
+    // Rᵀ for R: the inverse rotation, q̃.
+    c.add("from_matrix.transposed", [&] { return values_of(quaternion_of_matrix(transpose(r))); });
+    // The three other components left as R₃₂ − R₂₃ ..., not divided by 4 times the root one.
+    c.add("from_matrix.not_divided", [&] {
+        const Quaternion q = shepperd_quaternion(r, branch);
+        const Number four_root = Number(4) * q.components()[static_cast<std::size_t>(branch)];
+        std::array<Number, 4> v = q.components();
+        for (std::size_t n = 0; n < 4; ++n) {
+            if (n != static_cast<std::size_t>(branch)) v[n] = v[n] * four_root;
+        }
+        return values_of(with_positive_sign({v[0], v[1], v[2], v[3]}));
+    });
+    // √(1 + t) without the ½ (and the others divided by 4 times that).
+    c.add("from_matrix.root_not_halved", [&] {
+        const Quaternion q = shepperd_quaternion(r, branch);
+        std::array<Number, 4> v = q.components();
+        for (std::size_t n = 0; n < 4; ++n) v[n] = n == static_cast<std::size_t>(branch) ? v[n] * Number(2) : v[n] / Number(2);
+        return values_of(with_positive_sign({v[0], v[1], v[2], v[3]}));
+    });
 }
 
 } // namespace qtutor::mistakes

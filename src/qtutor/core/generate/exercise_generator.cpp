@@ -130,7 +130,7 @@ std::string canonical_key(const Problem& problem) {
         key += " v";
         append_key(key, *problem.vector);
     }
-    // Only compose and units fill these: the keys of the other kinds are as they were.
+    // Only compose, units and from-matrix fill these: the keys of the other kinds are as they were.
     if (!problem.units.empty()) {
         key += " u";
         for (const Quaternion& u : problem.units) append_key(key, u);
@@ -142,6 +142,10 @@ std::string canonical_key(const Problem& problem) {
     if (problem.angle2) {
         key += " angle2";
         append_key(key, problem.angle2->degrees);
+    }
+    if (problem.matrix) {
+        key += " m";
+        for (const auto& row : problem.matrix->rows) append_key(key, Vec3{row[0], row[1], row[2]});
     }
     return key;
 }

@@ -35,5 +35,7 @@ std::optional<Problem> rodrigues_candidate(Kind kind, OperandForm form, DrawCont
 std::optional<Problem> units_candidate(Kind kind, OperandForm form, DrawContext& draw);
 // Two turns about axes that are not parallel.
 std::optional<Problem> compose_candidate(Kind kind, OperandForm form, DrawContext& draw);
+// The matrix of a rotation q drawn with w ≥ 0, as matrix draws it.
+std::optional<Problem> from_matrix_candidate(Kind kind, OperandForm form, DrawContext& draw);
 
 } // namespace qtutor::generators

@@ -1,5 +1,6 @@
 // Candidates of the rotation kinds: sections 6–10.
 #include "qtutor/core/generate/kind_generators.hpp"
+#include "qtutor/core/math/rotation.hpp"
 #include "qtutor/core/math/trig.hpp"
 
 namespace qtutor::generators {
@@ -82,6 +83,13 @@ std::optional<Problem> compose_candidate(Kind kind, OperandForm, DrawContext& dr
     p.angle2 = draw.angle(draw.range().angles, true);
     // About one axis the turns simply add: nothing to compose.
     if (cross(*p.axis, *p.axis2).is_zero()) return std::nullopt;
+    return p;
+}
+
+std::optional<Problem> from_matrix_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    Problem p;
+    p.kind = kind;
+    p.matrix = rotation_matrix(draw.rotation_by_at_most_half_a_turn());
     return p;
 }
 

@@ -88,24 +88,6 @@ Function function_of(const Token& t) {
 // A number literal that can be half of a decimal comma: digits only.
 bool plain_digits(const Token& t) { return t.kind == TokenKind::Number && t.text.find('.') == std::string_view::npos; }
 
-// √(a + b√c) = √((a + d)/2) + sign(b)·√((a − d)/2) when d = √(a² − b²c) is rational
-// (√(2 + √3) = (√6 + √2)/2); nothing when x is not of that form or does not denest.
-std::optional<Exact> denested_sqrt(const Exact& x) {
-    const auto& t = x.terms();
-    if (t.size() != 2 || t[0].radicand != Integer(1)) return std::nullopt;
-    const Rational& a = t[0].coefficient;
-    const Rational& b = t[1].coefficient;
-    const Exact d2 = Exact(a * a - b * b * Rational(t[1].radicand));
-    if (d2.sign() < 0) return std::nullopt;
-    const std::optional<Exact> d = d2.sqrt();
-    if (!d || !d->is_rational()) return std::nullopt;
-    const Rational high = (a + d->rational()) / Rational(2);
-    const Rational low = (a - d->rational()) / Rational(2);
-    if (high.sign() < 0 || low.sign() < 0) return std::nullopt;
-    const Exact second = Exact::sqrt_of(low);
-    return Exact::sqrt_of(high) + (b.sign() < 0 ? -second : second);
-}
-
 } // namespace
 
 bool is_word(const Token& t, std::string_view word) { return t.kind == TokenKind::Word && equals_ignoring_case(t.text, word); }

@@ -57,6 +57,36 @@ public:
         return angle_of(v, mark, mark_position);
     }
 
+    Matrix3 matrix() {
+        expect_input("a matrix such as [[1, 0, 0], [0, 1, 0], [0, 0, 1]]");
+        if (!accept(TokenKind::LeftBracket)) fail("expected a matrix such as [[1, 0, 0], [0, 1, 0], [0, 0, 1]]", peek().begin);
+        m_mode = Mode::Number;
+        Matrix3 m;
+        const bool bracketed_rows = starts_vector();
+        for (int row = 0; row < 3; ++row) {
+            if (row > 0) {
+                const bool separated = bracketed_rows ? accept(TokenKind::Comma) : accept(TokenKind::Semicolon);
+                if (!separated) fail(std::string("a matrix has 3 rows; expected ") + (bracketed_rows ? "','" : "';'") + " and the next row", peek().begin);
+            }
+            Vec3 v;
+            if (bracketed_rows) {
+                if (!starts_vector()) fail("expected a row such as [1, 0, 0]", peek().begin);
+                v = vector_literal();
+            } else {
+                std::array<Number, 3> entries;
+                for (std::size_t col = 0; col < 3; ++col) {
+                    if (col > 0 && !accept(TokenKind::Comma)) fail("a row has 3 entries; expected ','", peek().begin);
+                    entries[col] = sum().parts[0];
+                }
+                v = {entries[0], entries[1], entries[2]};
+            }
+            m.rows[static_cast<std::size_t>(row)] = {v.x, v.y, v.z};
+        }
+        if (!accept(TokenKind::RightBracket)) fail("expected ']' to close the matrix of 3 rows", peek().begin);
+        expect_end("the matrix");
+        return m;
+    }
+
 private:
     // (x, y, z), <x, y, z>, ⟨x, y, z⟩ or [x, y, z], after starts_vector().
     Vec3 vector_literal() {
@@ -131,6 +161,8 @@ Quaternion parse_quaternion(std::string_view text) { return ValueParser(text).qu
 Vec3 parse_vector(std::string_view text) { return ValueParser(text).vector(); }
 
 Angle parse_angle(std::string_view text) { return ValueParser(text).angle(); }
+
+Matrix3 parse_matrix(std::string_view text) { return ValueParser(text).matrix(); }
 
 std::vector<Quaternion> parse_units(std::string_view text) {
     const auto fail = [&](const std::string& message, std::size_t at) {

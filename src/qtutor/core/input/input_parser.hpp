@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "qtutor/core/math/angle.hpp"
+#include "qtutor/core/math/matrix3.hpp"
 #include "qtutor/core/math/number.hpp"
 #include "qtutor/core/math/quaternion.hpp"
 #include "qtutor/core/math/vec3.hpp"
@@ -45,6 +46,10 @@ Vec3 parse_vector(std::string_view text);
 // Rational multiples of π and rational degrees are exact, other radians
 // approximate. π marked as degrees, or π² and 1/π, are InputErrors.
 Angle parse_angle(std::string_view text);
+
+// A 3×3 matrix written by rows, [[a, b, c], [d, e, f], [g, h, i]] (rows also in
+// parentheses), or with ';' between rows, [a, b, c; d, e, f; g, h, i].
+Matrix3 parse_matrix(std::string_view text);
 
 // A product of signed units, the operand of `qtutor solve units`: each factor 1, i,
 // j or k (i⃗ too), with an optional sign before it (-, −, +) or in parentheses

@@ -70,6 +70,9 @@ void read_operand(Problem& problem, const OperandName& operand, const std::strin
     case Operand::Units:
         problem.units = parse_units(text);
         return;
+    case Operand::Matrix:
+        problem.matrix = parse_matrix(text);
+        return;
     }
 }
 

@@ -37,6 +37,7 @@ constexpr std::array<KindBehaviour, kind_count> behaviours{{
     {Kind::Rodrigues, rodrigues_solution, rodrigues_answer, rodrigues_mistakes, rodrigues_candidate},
     {Kind::Units, units_solution, units_answer, units_mistakes, units_candidate},
     {Kind::Compose, compose_solution, compose_answer, compose_mistakes, compose_candidate},
+    {Kind::FromMatrix, from_matrix_solution, from_matrix_answer, from_matrix_mistakes, from_matrix_candidate},
 }};
 
 // Row i is Kind i, and no row lacks a function.

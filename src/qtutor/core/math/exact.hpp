@@ -87,4 +87,9 @@ struct SquareFreeSplit {
 SquareFreeSplit split_square_free(const Integer& n);
 inline constexpr std::int64_t trial_division_bound = 1'000'000;
 
+// √x for a nested root a + b√c that denests: √((a + d)/2) + sign(b)·√((a − d)/2) when
+// d = √(a² − b²c) is rational (√(2 + √3) = (√6 + √2)/2); nothing when x is not of that
+// form or does not denest. (Exact::sqrt takes the rationals.)
+std::optional<Exact> denested_sqrt(const Exact& x);
+
 } // namespace qtutor

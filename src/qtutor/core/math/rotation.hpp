@@ -19,4 +19,20 @@ Matrix3 rotation_matrix(const Quaternion& q);
 // R = I + sin θ·Skew(v̂) + (1 − cos θ)·Skew²(v̂); throws MathError for a zero axis.
 Matrix3 rodrigues_matrix(const Vec3& axis, const Angle& angle);
 
+// Whether m is a rotation matrix: mᵀm = I and det m = 1 (exact comparisons for exact entries).
+bool is_rotation_matrix(const Matrix3& m);
+// Shepperd's trace method (from-matrix): which of tr R, R₁₁, R₂₂, R₃₃ is the largest,
+// 0 to 3 (the first of equals), so that the root taken is at least 1/2 and the divisions safe.
+int shepperd_branch(const Matrix3& r);
+// q of a rotation matrix by the branch: the branch's component ½√(1 + …) first, the
+// others divided by 4 times it; that component positive, w of either sign.
+Quaternion shepperd_quaternion(const Matrix3& r, int branch);
+// q or −q: the one with w > 0, or for w = 0 the one whose first nonzero component is positive.
+Quaternion with_positive_sign(const Quaternion& q);
+// The quaternion of a rotation matrix with w ≥ 0 (shepperd_quaternion with_positive_sign);
+// rotation_matrix of it is r. Meant for rotation matrices.
+Quaternion quaternion_of_matrix(const Matrix3& r);
+// √x exactly where Exact can write it (a rational, or a nested root that denests), else approximate.
+Number exact_or_approximate_sqrt(const Number& x);
+
 } // namespace qtutor

@@ -52,6 +52,9 @@ constexpr std::array<KindInfo, kind_count> kinds{{
     {Kind::Compose, "compose", "6", "AXIS1 ANGLE1 AXIS2 ANGLE2", "(1,0,0) 90 (0,0,1) 90",
      "first a turn about AXIS1, then one about AXIS2: q = q₂q₁",
      AnswerShape::Quaternion, NegatedAnswer::SameRotation, Picture::None, ""},
+    {Kind::FromMatrix, "from-matrix", "10", "M", "[[0,-1,0],[1,0,0],[0,0,1]]",
+     "quaternion of a rotation matrix by the trace method, w ≥ 0",
+     AnswerShape::Quaternion, NegatedAnswer::SameRotation, Picture::None, ""},
 }};
 
 constexpr bool in_kind_order() {
@@ -99,6 +102,7 @@ constexpr auto operand_names = std::to_array<OperandName>({
     {"ANGLE1", Operand::Angle, OperandField::Angle},
     {"AXIS2", Operand::Vector, OperandField::Axis2},
     {"ANGLE2", Operand::Angle, OperandField::Angle2},
+    {"M", Operand::Matrix, OperandField::Matrix},
 });
 
 std::vector<std::string_view> split(std::string_view text, std::string_view separator) {

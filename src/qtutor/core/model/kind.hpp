@@ -32,19 +32,20 @@ enum class Kind {
     Rodrigues,  // 6/10: the same matrix from axis and angle by Rodrigues' formula
     Units,      // 1: a product of the units 1, i, j, k and their negatives
     Compose,    // 6/5.c: two rotations in turn, q = q₂q₁
+    FromMatrix, // 10 backwards: the quaternion of a rotation matrix (trace method)
 };
 
-// How many kinds there are (update it when a kind is added after Compose); every
+// How many kinds there are (update it when a kind is added after FromMatrix); every
 // per-kind table has this many rows, in Kind order.
-inline constexpr std::size_t kind_count = static_cast<std::size_t>(Kind::Compose) + 1;
+inline constexpr std::size_t kind_count = static_cast<std::size_t>(Kind::FromMatrix) + 1;
 
 // The operands a kind reads, in order, as typed after `qtutor solve KIND`.
-// Units: a product of signed units written "i j k", "-j i".
-enum class Operand { Quaternion, Vector, Scalar, Angle, Units };
+// Units: a product of signed units written "i j k", "-j i". Matrix: a 3×3 matrix by rows.
+enum class Operand { Quaternion, Vector, Scalar, Angle, Units, Matrix };
 
 // Where an operand goes in a Problem (problem.hpp lists the fields per kind).
 // Axis2 and Angle2: the second rotation of compose.
-enum class OperandField { Quaternions, Scalars, Axis, Angle, Vector, Units, Axis2, Angle2 };
+enum class OperandField { Quaternions, Scalars, Axis, Angle, Vector, Units, Axis2, Angle2, Matrix };
 
 // One operand name of the usage strings ("Q1"): what it is and where it goes.
 struct OperandName {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "qtutor/core/math/angle.hpp"
+#include "qtutor/core/math/matrix3.hpp"
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/core/math/number.hpp"
 #include "qtutor/core/math/quaternion.hpp"
@@ -21,6 +22,7 @@ namespace qtutor {
 //   rotate:             quaternions = {q} or axis + angle; vector = v
 //   units:              units = the factors, each ±1, ±i, ±j or ±k
 //   compose:            axis + angle (the first turn), axis2 + angle2 (the second)
+//   from-matrix:        matrix = R
 struct Problem {
     Kind kind = Kind::Parts;
     std::vector<Quaternion> quaternions;
@@ -31,6 +33,7 @@ struct Problem {
     std::vector<Quaternion> units;
     std::optional<Vec3> axis2;
     std::optional<Angle> angle2;
+    std::optional<Matrix3> matrix;
     // An operand was typed with a decimal point (0.25): the answer is shown in
     // decimals (render's PrintOptions::decimal_numbers), the values stay exact.
     bool written_in_decimals = false;

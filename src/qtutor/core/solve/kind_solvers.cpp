@@ -11,6 +11,7 @@
 #include "qtutor/core/solve/conjugate.hpp"
 #include "qtutor/core/solve/dot.hpp"
 #include "qtutor/core/solve/exponential.hpp"
+#include "qtutor/core/solve/from_matrix.hpp"
 #include "qtutor/core/solve/inverse.hpp"
 #include "qtutor/core/solve/linear_combination.hpp"
 #include "qtutor/core/solve/norm.hpp"
@@ -133,6 +134,12 @@ Answer units_answer(const Problem& p) { return answer_of(p, values_of(units_prod
 Solution compose_solution(const Problem& p) { return solve_compose(*p.axis, *p.angle, *p.axis2, *p.angle2); }
 Answer compose_answer(const Problem& p) {
     return answer_of(p, values_of(rotation_quaternion(*p.axis2, *p.angle2) * rotation_quaternion(*p.axis, *p.angle)));
+}
+
+Solution from_matrix_solution(const Problem& p) { return solve_from_matrix(*p.matrix); }
+Answer from_matrix_answer(const Problem& p) {
+    require_rotation_matrix(*p.matrix);
+    return answer_of(p, values_of(quaternion_of_matrix(*p.matrix)));
 }
 
 } // namespace qtutor::solvers

@@ -51,5 +51,8 @@ Answer units_answer(const Problem& p);
 Solution compose_solution(const Problem& p);
 // q₂q₁, the rotation quaternions of the second and the first turn.
 Answer compose_answer(const Problem& p);
+Solution from_matrix_solution(const Problem& p);
+// The quaternion of the matrix with w ≥ 0 (Shepperd's trace method).
+Answer from_matrix_answer(const Problem& p);
 
 } // namespace qtutor::solvers

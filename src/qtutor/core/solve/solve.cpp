@@ -26,6 +26,7 @@ struct Needs {
     bool units = false;
     bool axis2 = false;
     bool angle2 = false;
+    bool matrix = false;
 };
 
 Needs form_needs(const std::vector<std::string_view>& form) {
@@ -40,6 +41,7 @@ Needs form_needs(const std::vector<std::string_view>& form) {
         case OperandField::Units: needs.units = true; break;
         case OperandField::Axis2: needs.axis2 = true; break;
         case OperandField::Angle2: needs.angle2 = true; break;
+        case OperandField::Matrix: needs.matrix = true; break;
         }
     }
     return needs;
@@ -49,14 +51,14 @@ Needs form_needs(const std::vector<std::string_view>& form) {
 Needs minus(const Needs& a, const Needs& b) {
     return {a.quaternions != b.quaternions ? a.quaternions : 0, a.scalars != b.scalars ? a.scalars : 0,
             a.vector && !b.vector, a.axis && !b.axis, a.angle && !b.angle, a.units && !b.units,
-            a.axis2 && !b.axis2, a.angle2 && !b.angle2};
+            a.axis2 && !b.axis2, a.angle2 && !b.angle2, a.matrix && !b.matrix};
 }
 
 // What a and b both need.
 Needs common(const Needs& a, const Needs& b) {
     return {a.quaternions == b.quaternions ? a.quaternions : 0, a.scalars == b.scalars ? a.scalars : 0,
             a.vector && b.vector, a.axis && b.axis, a.angle && b.angle, a.units && b.units,
-            a.axis2 && b.axis2, a.angle2 && b.angle2};
+            a.axis2 && b.axis2, a.angle2 && b.angle2, a.matrix && b.matrix};
 }
 
 std::string kind_name(const Problem& p) { return std::string(kind_info(p.kind).name); }
@@ -82,13 +84,15 @@ void require(const Problem& p, const Needs& needs) {
     if (needs.units && p.units.empty()) throw MathError(kind_name(p) + " needs a product of units");
     if (needs.axis2 && !p.axis2) throw MathError(kind_name(p) + " needs a second rotation axis");
     if (needs.angle2 && !p.angle2) throw MathError(kind_name(p) + " needs a second angle");
+    if (needs.matrix && !p.matrix) throw MathError(kind_name(p) + " needs a matrix");
 }
 
 // Whether p has any of the operands `needs` names.
 bool has_any(const Problem& p, const Needs& needs) {
     return (needs.quaternions > 0 && !p.quaternions.empty()) || (needs.scalars > 0 && !p.scalars.empty()) ||
            (needs.vector && p.vector) || (needs.axis && p.axis) || (needs.angle && p.angle) ||
-           (needs.units && !p.units.empty()) || (needs.axis2 && p.axis2) || (needs.angle2 && p.angle2);
+           (needs.units && !p.units.empty()) || (needs.axis2 && p.axis2) || (needs.angle2 && p.angle2) ||
+           (needs.matrix && p.matrix);
 }
 
 // "a quaternion", "an axis and an angle".
@@ -104,6 +108,7 @@ std::string described(const Needs& needs) {
     if (needs.units) parts.emplace_back("a product of units");
     if (needs.axis2) parts.emplace_back("a second axis");
     if (needs.angle2) parts.emplace_back("a second angle");
+    if (needs.matrix) parts.emplace_back("a matrix");
     std::string text;
     for (const auto& part : parts) text += (text.empty() ? "" : " and ") + part;
     return text;

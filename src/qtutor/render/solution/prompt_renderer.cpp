@@ -64,7 +64,7 @@ std::optional<Expr> symbol_named(std::string_view name) {
     if (name == "q1") return names::q("1");
     if (name == "q2") return names::q("2");
     if (name == "v") return names::arrow("v");
-    if (name == "a" || name == "b") return names::scalar(std::string(name));
+    if (name == "a" || name == "b" || name == "R") return names::scalar(std::string(name));
     return std::nullopt;
 }
 
@@ -119,6 +119,10 @@ Expr prompt_operand(const Problem& problem, std::string_view placeholder) {
     if (placeholder == "angle" || placeholder == "angle1") return angle_in(problem.angle);
     if (placeholder == "axis2") return vector_in(problem.axis2);
     if (placeholder == "angle2") return angle_in(problem.angle2);
+    if (placeholder == "matrix") {
+        if (!problem.matrix) missing(placeholder);
+        return solvers::matrix_literal(*problem.matrix);
+    }
     if (placeholder == "units") {
         if (problem.units.empty()) missing(placeholder);
         return solvers::units_expression(problem.units);
