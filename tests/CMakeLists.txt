@@ -17,6 +17,7 @@ set(QTUTOR_TEST_CORE_SOLVER_SOURCES
   core/test_chapter_errors.cpp
   core/test_chapter_rotations.cpp
   core/test_chapter_units_compose.cpp
+  core/test_chapter_from_matrix.cpp
 )
 set(QTUTOR_TEST_CORE_INPUT_SOURCES
   core/test_input_parser.cpp
@@ -75,6 +76,7 @@ set(QTUTOR_TEST_CLI_SOURCES
   cli/test_check_command.cpp
   cli/test_grade_command.cpp
   cli/test_units_compose_command.cpp
+  cli/test_from_matrix_command.cpp
   cli/test_hostile_inputs.cpp
   cli/test_input_limits.cpp
   cli/test_output_files.cpp

@@ -38,6 +38,7 @@ std::vector<Names> expected_placeholders(Kind kind) {
         case Kind::Rotate: return {{"q", "v"}, {"axis", "angle", "v"}};
         case Kind::Units: return {{"units"}};
         case Kind::Compose: return {{"axis1", "angle1", "axis2", "angle2"}};
+        case Kind::FromMatrix: return {{"matrix"}};
         default: return {{"q"}};
     }
 }
@@ -69,8 +70,8 @@ TEST(ContentCatalog, ParsesAndHasTheFourteenSectionsInOrder) {
     EXPECT_EQ(chapters, (std::vector<std::string>{"1", "2", "2", "3", "4", "5.a", "5.b", "5.c", "6", "7", "8", "9.a",
                                                   "9.b", "10"}));
     // Issue 16's, after the chapter's fourteen: `all` leaves them out.
-    EXPECT_EQ(optional, (std::vector<std::string>{"units", "compose"}));
-    EXPECT_EQ(spec.sections.size(), 16U);
+    EXPECT_EQ(optional, (std::vector<std::string>{"units", "compose", "from-matrix"}));
+    EXPECT_EQ(spec.sections.size(), 17U);
     EXPECT_EQ(resolve_sections({"all"}, spec), slugs);
 }
 
@@ -87,7 +88,7 @@ TEST(ContentCatalog, EveryKindIsInExactlyOneSection) {
 
 TEST(ContentCatalog, EveryPromptNamesExactlyTheOperandsOfItsKind) {
     const std::set<std::string> valid{"q",     "q1",    "q2",    "a",      "b",     "real",  "v",
-                                      "axis",  "angle", "units", "axis1", "angle1", "axis2", "angle2"};
+                                      "axis",  "angle", "units", "axis1", "angle1", "axis2", "angle2", "matrix"};
     for (const KindInfo& info : all_kinds()) {
         const int count = prompt_count(info.kind);
         const auto forms = expected_placeholders(info.kind);
@@ -125,7 +126,7 @@ TEST(ContentCatalog, GeneratesFromTheRealSpec) {
     for (const auto& s : generator_spec().sections) all.push_back(s.slug);
     for (const Difficulty d : all_difficulties) {
         const auto exercises = generate_exercises(all, 3, d, generator_spec(), 42);
-        ASSERT_EQ(exercises.size(), 16u * 3u);
+        ASSERT_EQ(exercises.size(), 17u * 3u);
         for (const auto& e : exercises) {
             const Names names = names_in(prompt_template(e.problem.kind, e.prompt));
             EXPECT_EQ(names.contains("axis") || names.contains("axis1"), e.problem.axis.has_value()) << e.id;
@@ -144,7 +145,7 @@ TEST(ContentCatalog, PlaceholderParsing) {
     EXPECT_THROW(prompt_placeholders("q = {{q}}"), std::logic_error);
     EXPECT_EQ(placeholders_for(Kind::Rotate, OperandForm::AxisAngle), (std::vector<std::string_view>{"angle", "axis", "v"}));
     EXPECT_TRUE(placeholders_for(Kind::Norm, OperandForm::AxisAngle).empty());
-    EXPECT_EQ(placeholder_names().size(), 14u);
+    EXPECT_EQ(placeholder_names().size(), 15u);
 }
 
 // Mutates the real file and expects parse_sections_content to reject it with a

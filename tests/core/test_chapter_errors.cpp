@@ -141,6 +141,10 @@ TEST(ChapterPhrases, EveryPhraseKeyExists) {
     compose.axis2 = vec(0, 0, 1);
     compose.angle2 = Angle::from_degrees(Number(90));
     problems.push_back(compose);
+    Problem from_matrix;
+    from_matrix.kind = Kind::FromMatrix;
+    from_matrix.matrix = rotation_matrix(quat(frac(1, 3), frac(-2, 3), frac(2, 3), 0));
+    problems.push_back(from_matrix);
 
     std::set<Kind> kinds;
     for (const auto& p : problems) {

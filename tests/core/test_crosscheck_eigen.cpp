@@ -276,3 +276,29 @@ TEST(CrossCheckEigen, Compose) {
             return values(q2 * q1);
         });
 }
+
+TEST(CrossCheckEigen, FromMatrix) {
+    // The matrix of a random rotation (section 10's formula); Eigen's quaternion of that
+    // matrix, its sign chosen as from-matrix chooses it: w > 0, or for w = 0 the first
+    // nonzero component positive.
+    cross_check(
+        Kind::FromMatrix, 37,
+        [](RandomInputs& r) {
+            Problem p;
+            p.matrix = rotation_matrix(rotation_quaternion(r.axis(), r.angle()));
+            return p;
+        },
+        [](const Problem& p) {
+            Eigen::Matrix3d m;
+            for (int row = 0; row < 3; ++row)
+                for (int col = 0; col < 3; ++col) m(row, col) = p.matrix->at(row, col).to_double();
+            std::vector<double> q = values(Eigen::Quaterniond(m));
+            for (const double c : q) {
+                if (std::fabs(c) < 1e-12) continue;
+                if (c < 0)
+                    for (double& d : q) d = -d;
+                break;
+            }
+            return q;
+        });
+}

@@ -22,6 +22,7 @@
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/check/mistakes.hpp"
 #include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/math/rotation.hpp"
 #include "qtutor/core/solve/solve.hpp"
 #include "support/answer_text.hpp"
 #include "support/random_inputs.hpp"
@@ -340,6 +341,7 @@ Problem random_problem(Kind kind, qtutor::testing::RandomInputs& rng) {
         p.axis2 = rng.axis();
         p.angle2 = rng.angle();
         break;
+    case Kind::FromMatrix: p.matrix = rotation_matrix(rotation_quaternion(rng.axis(), rng.angle())); break;
     case Kind::Rotate:
         if (rng.integer(0, 1) == 0) {
             p.quaternions = {rng.nonzero_quaternion()};
@@ -363,7 +365,8 @@ TEST(MistakeNamed, EveryMistakeOnGeneratedAndRandomExercises) {
                                                   "length.vector_only", "rotate.half_product",
                                                   // Issue 16's.
                                                   "units.commuted", "compose.order",
-                                                  "compose.added_angles"};
+                                                  "compose.added_angles", "from_matrix.transposed",
+                                                  "from_matrix.not_divided", "from_matrix.root_not_halved"};
     for (const Difficulty d : all_difficulties) {
         const std::map<std::string, int> before = tally.exact;
         for (std::uint64_t seed = 0; seed < 4; ++seed) {

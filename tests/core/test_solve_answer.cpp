@@ -10,6 +10,7 @@
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/math/rotation.hpp"
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/core/solve/solve.hpp"
 #include "support/random_inputs.hpp"
@@ -66,27 +67,28 @@ std::vector<Problem> random_problems(RandomInputs& random) {
     const Number a = random.component();
     const Number b = random.component();
     return {
-        {Kind::Parts, {q1}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::FromParts, {}, {a}, {}, {}, v, {}, {}, {}},
-        {Kind::Norm, {q1}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Length, {q1}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Normalize, {q1}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Conjugate, {q1}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Inverse, {q1}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Dot, {q1, q2}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Add, {q1, q2}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Combine, {q1, q2}, {a, b}, {}, {}, {}, {}, {}, {}},
-        {Kind::Product, {q1, q2}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Rotation, {}, {}, axis, angle, {}, {}, {}, {}},
-        {Kind::Angle, {q1, q2}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Exp, {}, {}, axis, angle, {}, {}, {}, {}},
-        {Kind::Vector, {}, {}, {}, {}, v, {}, {}, {}},
-        {Kind::Rotate, {q1}, {}, {}, {}, v, {}, {}, {}},
-        {Kind::Rotate, {}, {}, axis, angle, v, {}, {}, {}},
-        {Kind::Matrix, {q1}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Rodrigues, {}, {}, axis, angle, {}, {}, {}, {}},
-        {Kind::Units, {}, {}, {}, {}, {}, random.signed_units(8), {}, {}},
-        {Kind::Compose, {}, {}, axis, angle, {}, {}, random.axis(), random.angle()},
+        {Kind::Parts, {q1}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::FromParts, {}, {a}, {}, {}, v, {}, {}, {}, {}},
+        {Kind::Norm, {q1}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Length, {q1}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Normalize, {q1}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Conjugate, {q1}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Inverse, {q1}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Dot, {q1, q2}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Add, {q1, q2}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Combine, {q1, q2}, {a, b}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Product, {q1, q2}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Rotation, {}, {}, axis, angle, {}, {}, {}, {}, {}},
+        {Kind::Angle, {q1, q2}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Exp, {}, {}, axis, angle, {}, {}, {}, {}, {}},
+        {Kind::Vector, {}, {}, {}, {}, v, {}, {}, {}, {}},
+        {Kind::Rotate, {q1}, {}, {}, {}, v, {}, {}, {}, {}},
+        {Kind::Rotate, {}, {}, axis, angle, v, {}, {}, {}, {}},
+        {Kind::Matrix, {q1}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Rodrigues, {}, {}, axis, angle, {}, {}, {}, {}, {}},
+        {Kind::Units, {}, {}, {}, {}, {}, random.signed_units(8), {}, {}, {}},
+        {Kind::Compose, {}, {}, axis, angle, {}, {}, random.axis(), random.angle(), {}},
+        {Kind::FromMatrix, {}, {}, {}, {}, {}, {}, {}, {}, rotation_matrix(rotation_quaternion(axis, angle))},
     };
 }
 
@@ -106,22 +108,24 @@ TEST(SolveAnswer, RefusesWhatSolveRefuses) {
     const Vec3 x{Number(1), Number(0), Number(0)};
     const Angle right = Angle::from_degrees(Number(90));
     const std::vector<Problem> impossible = {
-        {Kind::Normalize, {zero}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Inverse, {zero}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Angle, {one, zero}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Rotate, {zero}, {}, {}, {}, x, {}, {}, {}},
-        {Kind::Matrix, {zero}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Rotation, {}, {}, none, right, {}, {}, {}, {}},
-        {Kind::Exp, {}, {}, none, right, {}, {}, {}, {}},
-        {Kind::Rodrigues, {}, {}, none, right, {}, {}, {}, {}},
-        {Kind::Rotate, {}, {}, none, right, x, {}, {}, {}},
-        {Kind::Product, {one}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Rotate, {one}, {}, x, right, x, {}, {}, {}},
-        {Kind::Rotate, {}, {}, {}, {}, x, {}, {}, {}},
-        {Kind::Units, {}, {}, {}, {}, {}, {}, {}, {}},
-        {Kind::Units, {}, {}, {}, {}, {}, {Quaternion{Number(2), Number(0), Number(0), Number(0)}}, {}, {}},
-        {Kind::Compose, {}, {}, none, right, {}, {}, x, right},
-        {Kind::Compose, {}, {}, x, right, {}, {}, {}, {}},
+        {Kind::Normalize, {zero}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Inverse, {zero}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Angle, {one, zero}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Rotate, {zero}, {}, {}, {}, x, {}, {}, {}, {}},
+        {Kind::Matrix, {zero}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Rotation, {}, {}, none, right, {}, {}, {}, {}, {}},
+        {Kind::Exp, {}, {}, none, right, {}, {}, {}, {}, {}},
+        {Kind::Rodrigues, {}, {}, none, right, {}, {}, {}, {}, {}},
+        {Kind::Rotate, {}, {}, none, right, x, {}, {}, {}, {}},
+        {Kind::Product, {one}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Rotate, {one}, {}, x, right, x, {}, {}, {}, {}},
+        {Kind::Rotate, {}, {}, {}, {}, x, {}, {}, {}, {}},
+        {Kind::Units, {}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::Units, {}, {}, {}, {}, {}, {Quaternion{Number(2), Number(0), Number(0), Number(0)}}, {}, {}, {}},
+        {Kind::Compose, {}, {}, none, right, {}, {}, x, right, {}},
+        {Kind::Compose, {}, {}, x, right, {}, {}, {}, {}, {}},
+        {Kind::FromMatrix, {}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::FromMatrix, {}, {}, {}, {}, {}, {}, {}, {}, Matrix3{{{{Number(1), Number(0), Number(0)}, {Number(0), Number(1), Number(0)}, {Number(0), Number(0), Number(-1)}}}}},
     };
     for (const Problem& p : impossible) {
         const std::string kind(kind_info(p.kind).name);

@@ -1,6 +1,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <array>
 #include <set>
 #include <sstream>
 #include <string>
@@ -23,6 +24,7 @@ using namespace qtutor;
 namespace {
 
 Number root(std::int64_t n, Rational c) { return Exact::sqrt_of(n, c); }
+Number frac(std::int64_t p, std::int64_t q) { return Rational(p, q); }
 Quaternion quat(Number w, Number x, Number y, Number z) { return Quaternion{std::move(w), std::move(x), std::move(y), std::move(z)}; }
 Vec3 vec(Number x, Number y, Number z) { return Vec3{std::move(x), std::move(y), std::move(z)}; }
 
@@ -106,6 +108,23 @@ std::vector<Problem> problems() {
     p.axis2 = vec(0, 0, 1);
     p.angle2 = Angle::from_degrees(Number(90));
     list.push_back(p);
+    // from-matrix: each branch and each way of choosing the sign.
+    const auto matrix = [](std::array<std::array<Number, 3>, 3> rows) {
+        Matrix3 m;
+        m.rows = rows;
+        return m;
+    };
+    const Number z(0);
+    const Number o(1);
+    for (const Matrix3& m : {matrix({{{z, -o, z}, {o, z, z}, {z, z, o}}}), matrix({{{o, z, z}, {z, -o, z}, {z, z, -o}}}),
+                             matrix({{{-o, z, z}, {z, o, z}, {z, z, -o}}}), matrix({{{-o, z, z}, {z, -o, z}, {z, z, o}}}),
+                             matrix({{{frac(1, 9), frac(-8, 9), frac(4, 9)}, {frac(-8, 9), frac(1, 9), frac(4, 9)},
+                                      {frac(-4, 9), frac(-4, 9), frac(-7, 9)}}}),
+                             matrix({{{frac(-7, 25), frac(-24, 25), z}, {frac(-24, 25), frac(7, 25), z}, {z, z, -o}}})}) {
+        p = make(Kind::FromMatrix);
+        p.matrix = m;
+        list.push_back(p);
+    }
     return list;
 }
 
