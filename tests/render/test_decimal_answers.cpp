@@ -69,6 +69,8 @@ TEST(DecimalAnswers, EveryKindAnswersInDecimalsEqualToTheExactValue) {
     options.decimals = 6;
     for (const KindInfo& info : all_kinds()) {
         if (info.kind == Kind::Units) continue; // its operand, i j k, has no number to write in decimals
+        // Its operand must be a rotation matrix exactly: random decimals are none (RᵀR ≠ I), refused.
+        if (info.kind == Kind::FromMatrix) continue;
         for (int v = 0; v < variants_per_kind; ++v) {
             const std::vector<std::string> operands = decimal_operands(info.example, engine);
             std::string what = std::string(info.name);

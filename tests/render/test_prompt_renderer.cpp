@@ -9,6 +9,7 @@
 #include "qtutor/core/generate/exercise_generator.hpp"
 #include "qtutor/core/base/random.hpp"
 #include "qtutor/catalog/content_catalog.hpp"
+#include "qtutor/render/solution/markdown_renderer.hpp"
 #include "qtutor/render/solution/prompt_renderer.hpp"
 
 using namespace qtutor;
@@ -168,7 +169,10 @@ TEST(PromptRenderer, EveryKindsEveryPromptRendersInAllSyntaxes) {
         for (const auto name : prompt_placeholders(wording)) {
             const Expr operand = prompt_operand(exercise.problem, name);
             EXPECT_NE(text.find(print(operand, Syntax::Unicode)), std::string::npos) << name << " in " << text;
-            EXPECT_NE(md.find(print(operand, Syntax::Latex, markdown_options) + "$"), std::string::npos) << name << " in " << md;
+            // A matrix is written in Markdown as markdown_formula sets it (rows by \cr, wider rows).
+            const std::string md_operand = name == "matrix" ? markdown_formula(operand, markdown_options)
+                                                            : print(operand, Syntax::Latex, markdown_options) + "$";
+            EXPECT_NE(md.find(md_operand), std::string::npos) << name << " in " << md;
             EXPECT_NE(latex.find(print(operand, Syntax::Latex) + "$"), std::string::npos) << name << " in " << latex;
             const std::string named = wording.find(std::string(name) + " = {" + std::string(name) + "}") != std::string::npos
                                           ? std::string(name)

@@ -64,7 +64,7 @@ std::optional<Expr> symbol_named(std::string_view name) {
     if (name == "q1") return names::q("1");
     if (name == "q2") return names::q("2");
     if (name == "v") return names::arrow("v");
-    if (name == "a" || name == "b" || name == "R") return names::scalar(std::string(name));
+    if (name == "a" || name == "b") return names::scalar(std::string(name));
     return std::nullopt;
 }
 
