@@ -84,6 +84,7 @@ set(QTUTOR_TEST_CLI_SOURCES
   cli/test_practice_command.cpp
   cli/test_sheet_command.cpp
   cli/test_sheet_plan.cpp
+  cli/test_sheet_scripts.cpp
   cli/test_solve_command.cpp
   support/run_process.cpp
   support/scratch_folder.cpp

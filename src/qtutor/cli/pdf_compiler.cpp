@@ -66,14 +66,41 @@ private:
     fs::path m_path;
 };
 
-// The first "! ..." line of a pdflatex log, which says what went wrong, or nothing.
-std::string first_error(const fs::path& log) {
-    std::ifstream in(log);
+// The first "! ..." line of a TeX log, which says what went wrong, or nothing.
+std::string first_error(const std::string& log) {
+    std::istringstream in(log);
     std::string line;
     while (std::getline(in, line)) {
         if (line.starts_with("!")) return std::string(trimmed_error(line));
     }
     return "";
+}
+
+// lualatex's "Missing character: There is no 𓀀 (U+13000) in font …" (the
+// preamble's \tracinglostchars=3 makes it an error) as "𓀀 (U+13000)", or nothing.
+std::string missing_character(const std::string& log) {
+    constexpr std::string_view marker = "Missing character: There is no ";
+    const std::size_t at = log.find(marker);
+    if (at == std::string::npos) return "";
+    const std::size_t start = at + marker.size();
+    const std::size_t end = log.find(" in font", start);
+    return end == std::string::npos ? "" : log.substr(start, end - start);
+}
+
+// pdflatex stopped where lualatex would go on: a character its fonts lack (the
+// preamble's error for a character inputenc does not know, a glyph missing from
+// the font, or a text command the encoding has not).
+bool needs_unicode_engine(const std::string& log) {
+    const std::string error = first_error(log);
+    return error.find("needs LuaLaTeX") != std::string::npos || error.starts_with("Missing character:") ||
+           error.find("unavailable in encoding") != std::string::npos;
+}
+
+std::string read_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return std::move(bytes).str();
 }
 
 // Waits for the child until the deadline; false when it is still running then.
@@ -124,16 +151,27 @@ std::vector<fs::path> remove_stale_pdf_folders() {
     return removed;
 }
 
-std::optional<fs::path> find_pdflatex() {
+namespace {
+
+// The program on the PATH, or nothing.
+std::optional<fs::path> find_program(std::string_view name) {
     const char* path = std::getenv("PATH");
     if (path == nullptr) return std::nullopt;
     std::stringstream folders(path);
     std::string folder;
     while (std::getline(folders, folder, ':')) {
-        const fs::path candidate = fs::path(folder.empty() ? "." : folder) / "pdflatex";
+        const fs::path candidate = fs::path(folder.empty() ? "." : folder) / name;
         if (::access(candidate.c_str(), X_OK) == 0) return candidate;
     }
     return std::nullopt;
+}
+
+} // namespace
+
+std::optional<TexEngines> find_tex_engines() {
+    std::optional<fs::path> pdflatex = find_program("pdflatex");
+    if (!pdflatex) return std::nullopt;
+    return TexEngines{std::move(*pdflatex), find_program("lualatex")};
 }
 
 namespace {
@@ -144,17 +182,25 @@ void write_bytes(const fs::path& path, std::string_view bytes) {
     if (!out) throw Error("cannot write the input files for pdflatex");
 }
 
-// compile_pdf, with `inputs` (file names and bytes) beside the document for it to read.
-std::string run_pdflatex(const fs::path& pdflatex, std::string_view latex,
-                         const std::vector<std::pair<std::string, std::string_view>>& inputs, std::string_view file,
-                         const PdfLimits& limits) {
+// What one run of a TeX program gave: the PDF, or why not and its log.
+struct TexRun {
+    std::optional<std::string> pdf;
+    std::string cause;
+    std::string log;
+    bool keep_log = true; // false when the cause says all there is
+};
+
+// One run of pdflatex or lualatex on the document, with `inputs` (file names and
+// bytes) beside it for it to read.
+TexRun run_tex(const fs::path& engine, std::string_view latex,
+               const std::vector<std::pair<std::string, std::string_view>>& inputs, const PdfLimits& limits) {
     const TemporaryFolder work;
     const fs::path source = work.path() / "document.tex";
     write_bytes(source, latex);
     for (const auto& [name, bytes] : inputs) write_bytes(work.path() / name, bytes);
 
     const std::string output_dir = "-output-directory=" + work.path().string();
-    const fs::path program = fs::absolute(pdflatex); // found from the work folder too
+    const fs::path program = fs::absolute(engine); // found from the work folder too
     std::vector<std::string> args = {program.string(), "-interaction=nonstopmode", "-halt-on-error",
                                      "-no-shell-escape", output_dir, source.string()};
     std::vector<char*> argv;
@@ -179,7 +225,7 @@ std::string run_pdflatex(const fs::path& pdflatex, std::string_view latex,
     const int spawned = posix_spawn(&pid, program.c_str(), &actions, &attributes, argv.data(), environ);
     posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) throw Error(fmt::format("cannot run {}", pdflatex.string()));
+    if (spawned != 0) throw Error(fmt::format("cannot run {}", engine.string()));
 
     int status = 0;
     const bool finished = wait_until(pid, std::chrono::steady_clock::now() + limits.timeout, status);
@@ -190,34 +236,52 @@ std::string run_pdflatex(const fs::path& pdflatex, std::string_view latex,
     }
     const fs::path produced = work.path() / "document.pdf";
     if (!finished || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(produced)) {
-        const fs::path log = work.path() / "document.log";
-        std::string cause = finished ? first_error(log) : "";
+        TexRun failed{std::nullopt, "", read_file(work.path() / "document.log")};
         if (!finished) {
-            cause = fmt::format("stopped after {} s (a template that loops?)",
-                                std::chrono::duration_cast<std::chrono::seconds>(limits.timeout).count());
-        } else if (cause.empty()) {
-            cause = "no error line in its log";
+            failed.cause = fmt::format("stopped after {} s (a template that loops?)",
+                                       std::chrono::duration_cast<std::chrono::seconds>(limits.timeout).count());
+        } else {
+            failed.cause = first_error(failed.log);
+            if (failed.cause.empty()) failed.cause = "no error line in its log";
         }
-        std::string kept;
-        if (!limits.kept_log.empty() && fs::exists(log)) {
-            std::error_code ec;
-            fs::create_directories(limits.kept_log.parent_path(), ec);
-            fs::copy_file(log, limits.kept_log, fs::copy_options::overwrite_existing, ec);
-            kept = ec ? "" : fmt::format(" (log kept in {})", limits.kept_log.string());
-        }
-        throw Error(fmt::format("pdflatex failed on {}: {}{}", file, cause, kept));
+        return failed;
     }
     std::ifstream in(produced, std::ios::binary);
-    if (!in) throw Error(fmt::format("cannot read the PDF pdflatex wrote for {}", file));
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return std::move(bytes).str();
+    if (!in) throw Error(fmt::format("cannot read the PDF {} wrote", engine.filename().string()));
+    return TexRun{read_file(produced), "", ""};
+}
+
+// The PDF of a run, or an Error naming the file, the program and the cause, with
+// the log kept where `limits` says.
+std::string pdf_or_error(TexRun run, const fs::path& engine, std::string_view file, const PdfLimits& limits) {
+    if (run.pdf) return std::move(*run.pdf);
+    std::string kept;
+    if (!limits.kept_log.empty() && !run.log.empty() && run.keep_log) {
+        std::error_code ec;
+        fs::create_directories(limits.kept_log.parent_path(), ec);
+        std::ofstream out(limits.kept_log, std::ios::binary | std::ios::trunc);
+        out << run.log;
+        kept = out ? fmt::format(" (log kept in {})", limits.kept_log.string()) : "";
+    }
+    throw Error(fmt::format("{} failed on {}: {}{}", engine.filename().string(), file, run.cause, kept));
 }
 
 } // namespace
 
-std::string compile_pdf(const fs::path& pdflatex, std::string_view latex, std::string_view file, const PdfLimits& limits) {
-    return run_pdflatex(pdflatex, latex, {}, file, limits);
+std::string compile_pdf(const TexEngines& engines, std::string_view latex, std::string_view file,
+                        const PdfLimits& limits) {
+    TexRun run = run_tex(engines.pdflatex, latex, {}, limits);
+    if (run.pdf || !needs_unicode_engine(run.log)) return pdf_or_error(std::move(run), engines.pdflatex, file, limits);
+    if (!engines.lualatex) {
+        run.cause += "; lualatex prints it, and is not installed (scripts/install-deps --pdf installs it)";
+        return pdf_or_error(std::move(run), engines.pdflatex, file, limits);
+    }
+    run = run_tex(*engines.lualatex, latex, {}, limits);
+    if (const std::string character = missing_character(run.log); !run.pdf && !character.empty()) {
+        run.cause = fmt::format("no font of qtutor's PDFs has the character {}", character);
+        run.keep_log = false;
+    }
+    return pdf_or_error(std::move(run), *engines.lualatex, file, limits);
 }
 
 std::string join_pdfs(const fs::path& pdflatex, const std::vector<std::string>& pdfs, std::string_view file,
@@ -234,7 +298,7 @@ std::string join_pdfs(const fs::path& pdflatex, const std::vector<std::string>& 
         latex += fmt::format("\\padded{{{}}}\n", inputs.back().first);
     }
     latex += "\\end{document}\n";
-    return run_pdflatex(pdflatex, latex, inputs, file, limits);
+    return pdf_or_error(run_tex(pdflatex, latex, inputs, limits), pdflatex, file, limits);
 }
 
 } // namespace qtutor::cli

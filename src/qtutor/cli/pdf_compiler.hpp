@@ -9,8 +9,16 @@
 
 namespace qtutor::cli {
 
-// pdflatex on the PATH, or nothing.
-std::optional<std::filesystem::path> find_pdflatex();
+// The TeX programs PDFs are made with: pdflatex, and LuaLaTeX for documents
+// with text pdflatex has no font for (a name in Chinese, Greek, Arabic, …),
+// which are the few that need its slower start.
+struct TexEngines {
+    std::filesystem::path pdflatex;
+    std::optional<std::filesystem::path> lualatex; // nothing when it is not installed
+};
+
+// pdflatex and lualatex on the PATH; nothing without pdflatex.
+std::optional<TexEngines> find_tex_engines();
 
 struct PdfLimits {
     // pdflatex and all it starts are killed after this long (a template can loop for ever).
@@ -19,12 +27,14 @@ struct PdfLimits {
     std::filesystem::path kept_log;
 };
 
-// Compiles the LaTeX text with pdflatex in a private temporary folder (shell
-// escape off, no interaction, in a process group of its own) and returns the
-// PDF's bytes. Throws qtutor::Error naming the PDF by `file`, with pdflatex's
-// first error line (its first line starting with '!') or the time limit, and the
-// kept log, when it fails.
-std::string compile_pdf(const std::filesystem::path& pdflatex, std::string_view latex, std::string_view file,
+// Compiles the LaTeX text in a private temporary folder (shell escape off, no
+// interaction, in a process group of its own) and returns the PDF's bytes: with
+// pdflatex, and again with lualatex when pdflatex stops on a character it has no
+// font for (the preamble makes that an error, never a "?"). Throws qtutor::Error
+// naming the PDF by `file` when it fails: with a character no font has, that
+// character; otherwise the program's first error line (its first line starting
+// with '!') or the time limit; and the kept log.
+std::string compile_pdf(const TexEngines& engines, std::string_view latex, std::string_view file,
                         const PdfLimits& limits = {});
 
 // Removes the private folders (qtutor-pdf-PID-*) that runs killed while pdflatex

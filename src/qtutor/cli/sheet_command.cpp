@@ -157,20 +157,20 @@ int run_sheet(const SheetOptions& options) {
     job.seed = options.seed;
     if (!options.templates.empty()) job.templates = TemplateSet::from_directory(options.templates);
     if (job.formats.contains(SheetFormat::Pdf)) {
-        const std::optional<fs::path> pdflatex = find_pdflatex();
-        if (!pdflatex) {
+        const std::optional<TexEngines> engines = find_tex_engines();
+        if (!engines) {
             throw Error("pdf needs pdflatex, which is not installed (scripts/install-deps --pdf installs TeX Live), "
                         "or leave pdf out of --formats");
         }
         for (const fs::path& stale : remove_stale_pdf_folders()) {
             std::cerr << fmt::format("qtutor: note: removed {}, which a killed run of pdflatex left\n", stale.string());
         }
-        job.compile_pdf = [program = *pdflatex, &options](std::string_view latex, std::string_view file) {
+        job.compile_pdf = [engines = *engines, &options](std::string_view latex, std::string_view file) {
             // A failed run's log is kept where the PDF would have gone; nothing else is written.
             const fs::path log = fs::path(options.out) / fs::path(file).replace_extension(".log");
-            return compile_pdf(program, latex, file, {std::chrono::seconds(options.pdf_timeout), log});
+            return compile_pdf(engines, latex, file, {std::chrono::seconds(options.pdf_timeout), log});
         };
-        job.join_pdfs = [program = *pdflatex, &options](const std::vector<std::string>& pdfs, std::string_view file) {
+        job.join_pdfs = [program = engines->pdflatex, &options](const std::vector<std::string>& pdfs, std::string_view file) {
             const fs::path log = fs::path(options.out) / fs::path(file).replace_extension(".log");
             return join_pdfs(program, pdfs, file, {std::chrono::seconds(options.pdf_timeout), log});
         };

@@ -55,26 +55,65 @@ std::string clean_text(std::string_view text, std::string_view replacement) {
     return out;
 }
 
+// Letters of the scripts written right to left: Hebrew, Arabic, Syriac, Thaana,
+// N'Ko, Samaritan, Mandaic and their presentation forms.
+bool is_right_to_left(char32_t c) {
+    return (c >= 0x0590 && c <= 0x08FF) || (c >= 0xFB1D && c <= 0xFDFF) || (c >= 0xFE70 && c <= 0xFEFF);
+}
+
+bool is_greek(char32_t c) { return (c >= 0x0370 && c <= 0x03FF) || (c >= 0x1F00 && c <= 0x1FFF); }
+
 // User text for LaTeX: clean_text, latex_text, and also the characters T1
 // fonts would turn into something else (' and ` into curly quotes, -- into a
-// dash, ,, into a low quote), so that the PDF shows the text as written.
+// dash, ,, into a low quote), so that the PDF shows the text as written. Greek
+// letters stay letters of a name (latex_text would set θ and π as math), and a
+// right-to-left run (with the spaces between its words) goes into \qtrtl, so
+// that LuaLaTeX sets it right to left.
 std::string latex_user_text(const std::string& raw) {
     const std::string text = clean_text(raw, "?");
     std::string out;
-    std::string run;
+    std::string run;    // words for latex_text
+    std::string rtl;    // a right-to-left run, as written
+    std::string spaces; // spaces after it, which are its own if more of it follows
     const auto flush = [&] {
         out += latex_text(run);
         run.clear();
     };
-    for (const char c : text) {
-        switch (c) {
+    for_each_codepoint(text, [&](const Utf8Char& c, std::size_t at) {
+        const std::string_view bytes = std::string_view(text).substr(at, c.size);
+        if (is_right_to_left(c.code)) {
+            flush();
+            rtl += spaces + std::string(bytes);
+            spaces.clear();
+            return;
+        }
+        if (!rtl.empty()) {
+            if (c.code == ' ') {
+                spaces += ' ';
+                return;
+            }
+            out += "\\qtrtl{" + rtl + "}";
+            rtl.clear();
+            run += spaces;
+            spaces.clear();
+        }
+        switch (c.code) {
         case '\'': flush(); out += "\\textquotesingle{}"; break;
         case '`': flush(); out += "\\textasciigrave{}"; break;
         case '-': flush(); out += "-{}"; break;
         case ',': flush(); out += ",{}"; break;
-        default: run += c; break;
+        default:
+            if (is_greek(c.code)) {
+                flush();
+                out += bytes;
+            } else {
+                run += bytes;
+            }
+            break;
         }
-    }
+    });
+    if (!rtl.empty()) out += "\\qtrtl{" + rtl + "}";
+    run += spaces;
     flush();
     return out;
 }
