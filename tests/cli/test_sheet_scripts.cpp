@@ -36,10 +36,16 @@ fs::path write_roster(const std::string& name, const std::string& text) {
     return p;
 }
 
-// pdftotext's text with the bidirectional marks it puts around a right-to-left
-// run (U+202A to U+202E) taken out and every run of white space made one space.
+// pdftotext's text in Unicode's NFKC form, with the bidirectional marks it puts
+// around a right-to-left run (U+202A to U+202E) taken out and every run of white
+// space made one space. (pdftotext reads some Arabic letters as their
+// presentation forms, ﺭ for ر, which NFKC maps back; the names are NFKC already.)
 std::string pdf_words(const fs::path& pdf) {
-    const std::string text = run_process("/usr/bin/pdftotext", {pdf.string(), "-"}).out;
+    const std::string text =
+        run_process("/usr/bin/python3",
+                    {"-c", "import sys, unicodedata; sys.stdout.write(unicodedata.normalize('NFKC', sys.stdin.read()))"},
+                    run_process("/usr/bin/pdftotext", {pdf.string(), "-"}).out)
+            .out;
     std::string out;
     for (std::size_t i = 0; i < text.size(); ++i) {
         if (text.compare(i, 2, "\xE2\x80") == 0 && i + 2 < text.size() &&

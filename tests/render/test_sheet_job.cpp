@@ -107,8 +107,8 @@ TEST(SheetJob, PdfIsTheLatexThroughTheCallersCompiler) {
     MemorySheetSink with_roster;
     run_sheet_job(two_students, options, with_roster);
     const auto& files = with_roster.files();
-    EXPECT_EQ(files.at("s1/worksheet.pdf"), fake_pdf(files.at("s1/worksheet.tex"), "worksheet.pdf"));
-    EXPECT_EQ(files.at("s2/answer-key.pdf"), fake_pdf(files.at("s2/answer-key.tex"), "answer-key.pdf"));
+    EXPECT_EQ(files.at("s1/worksheet.pdf"), fake_pdf(files.at("s1/worksheet.tex"), "s1/worksheet.pdf"));
+    EXPECT_EQ(files.at("s2/answer-key.pdf"), fake_pdf(files.at("s2/answer-key.tex"), "s2/answer-key.pdf"));
     // The class's PDFs to print are the students' own PDFs joined in roster order,
     // not typeset again: one compile per student's document and one for the class key.
     EXPECT_EQ(files.at("worksheets.pdf"),

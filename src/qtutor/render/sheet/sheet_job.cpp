@@ -112,8 +112,10 @@ void write_compiled(const Job& job, const FormatRow& row, const SheetVariant&, c
                     const fs::path& folder, SheetSink& sink) {
     const std::array<const std::string*, 2> latex{&documents.worksheet, &documents.answer_key};
     for (std::size_t i = 0; i < latex.size(); ++i) {
-        std::string pdf = job.options.compile_pdf(*latex[i], row.files[i]);
-        sink.write(folder / row.files[i], pdf);
+        // Named with its folder, so that a failure says whose it is (and its log goes there).
+        const fs::path file = folder / row.files[i];
+        std::string pdf = job.options.compile_pdf(*latex[i], file.generic_string());
+        sink.write(file, pdf);
         if (job.compiled) job.compiled->documents[i].push_back(std::move(pdf));
     }
 }

@@ -33,7 +33,8 @@ std::set<SheetFormat> parse_sheet_formats(const std::vector<std::string>& names)
 // for builds without threads. Both give the same bytes.
 enum class SheetThreads { parallel, sequential };
 
-// The PDF of a LaTeX document, as bytes; `file` names the PDF in messages.
+// The PDF of a LaTeX document, as bytes; `file` names the PDF in messages, by its path in
+// the output folder (s01/worksheet.pdf).
 // Throws qtutor::Error when compiling fails.
 using PdfCompiler = std::function<std::string(std::string_view latex, std::string_view file)>;
 
