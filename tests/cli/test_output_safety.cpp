@@ -190,6 +190,20 @@ TEST(OutputSafety, FolderNamesThatDifferOnlyInCaseAreRefused) {
               std::string::npos)
         << result.err;
     EXPECT_FALSE(fs::exists(dir / "out"));
+    // Beyond ASCII too: APFS and NTFS take É and é, Ω and ω as one.
+    for (const auto& [upper, lower] : {std::pair<std::string, std::string>{"Émile", "émile"}, {"ΩΜΕΓΑ", "ωμεγα"}}) {
+        write(dir / "roster.csv", "id,name\n" + upper + ",A\n" + lower + ",B\n");
+        const auto refused = run_process(QTUTOR_BINARY, sheet_args(dir / "roster.csv", 1, dir / "out", false));
+        EXPECT_EQ(refused.status, 2) << upper;
+        EXPECT_NE(refused.err.find("student ids '" + upper + "' and '" + lower + "' would share the folder '" + lower +
+                                   "' where file names ignore case"),
+                  std::string::npos)
+            << refused.err;
+        EXPECT_FALSE(fs::exists(dir / "out"));
+    }
+    // Different letters are different folders.
+    write(dir / "roster.csv", "id,name\nΩμέγα,A\nωμεγα,B\n");
+    EXPECT_EQ(run_process(QTUTOR_BINARY, sheet_args(dir / "roster.csv", 1, dir / "out", false)).status, 0);
 }
 
 // F3: --force replaces regular files only: a FIFO and a symlink (made here,

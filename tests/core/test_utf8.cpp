@@ -87,5 +87,14 @@ TEST(Utf8, DisplayWidthCountsCharactersButNotCombiningMarks) {
     EXPECT_EQ(display_width("\xE2\x88x"), 3U);
 }
 
+TEST(Utf8, CaseFoldedIsLowerCaseInEveryScript) {
+    EXPECT_EQ(case_folded("Ann"), U"ann");
+    EXPECT_EQ(case_folded("\u00C9mile"), U"\u00E9mile");          // Émile
+    EXPECT_EQ(case_folded("\u03A9\u039C\u0395\u0393\u0391"), U"\u03C9\u03BC\u03B5\u03B3\u03B1"); // ΩΜΕΓΑ
+    EXPECT_EQ(case_folded("\u0416\u0430\u043D\u043D\u0430"), U"\u0436\u0430\u043D\u043D\u0430"); // Жанна
+    EXPECT_EQ(case_folded("\u674E\u5A1C 7_x"), U"\u674E\u5A1C 7_x"); // no case: as it is
+    EXPECT_NE(case_folded("\u00E9"), case_folded("e"));
+}
+
 } // namespace
 } // namespace qtutor

@@ -186,8 +186,8 @@ void write_bytes(const fs::path& path, std::string_view bytes) {
 struct TexRun {
     std::optional<std::string> pdf;
     std::string cause;
-    std::string log;
-    bool keep_log = true; // false when the cause says all there is
+    std::optional<std::string> log; // nothing when the program wrote none
+    bool keep_log = true;            // false when the cause says all there is
 };
 
 // One run of pdflatex or lualatex on the document, with `inputs` (file names and
@@ -236,19 +236,21 @@ TexRun run_tex(const fs::path& engine, std::string_view latex,
     }
     const fs::path produced = work.path() / "document.pdf";
     if (!finished || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(produced)) {
-        TexRun failed{std::nullopt, "", read_file(work.path() / "document.log")};
+        TexRun failed;
+        const fs::path log = work.path() / "document.log";
+        if (fs::exists(log)) failed.log = read_file(log);
         if (!finished) {
             failed.cause = fmt::format("stopped after {} s (a template that loops?)",
                                        std::chrono::duration_cast<std::chrono::seconds>(limits.timeout).count());
         } else {
-            failed.cause = first_error(failed.log);
+            failed.cause = first_error(failed.log.value_or(""));
             if (failed.cause.empty()) failed.cause = "no error line in its log";
         }
         return failed;
     }
     std::ifstream in(produced, std::ios::binary);
     if (!in) throw Error(fmt::format("cannot read the PDF {} wrote", engine.filename().string()));
-    return TexRun{read_file(produced), "", ""};
+    return TexRun{read_file(produced), "", std::nullopt};
 }
 
 // The PDF of a run, or an Error naming the file, the program and the cause, with
@@ -256,11 +258,11 @@ TexRun run_tex(const fs::path& engine, std::string_view latex,
 std::string pdf_or_error(TexRun run, const fs::path& engine, std::string_view file, const PdfLimits& limits) {
     if (run.pdf) return std::move(*run.pdf);
     std::string kept;
-    if (!limits.kept_log.empty() && !run.log.empty() && run.keep_log) {
+    if (!limits.kept_log.empty() && run.log && run.keep_log) {
         std::error_code ec;
         fs::create_directories(limits.kept_log.parent_path(), ec);
         std::ofstream out(limits.kept_log, std::ios::binary | std::ios::trunc);
-        out << run.log;
+        out << *run.log;
         kept = out ? fmt::format(" (log kept in {})", limits.kept_log.string()) : "";
     }
     throw Error(fmt::format("{} failed on {}: {}{}", engine.filename().string(), file, run.cause, kept));
@@ -271,13 +273,13 @@ std::string pdf_or_error(TexRun run, const fs::path& engine, std::string_view fi
 std::string compile_pdf(const TexEngines& engines, std::string_view latex, std::string_view file,
                         const PdfLimits& limits) {
     TexRun run = run_tex(engines.pdflatex, latex, {}, limits);
-    if (run.pdf || !needs_unicode_engine(run.log)) return pdf_or_error(std::move(run), engines.pdflatex, file, limits);
+    if (run.pdf || !needs_unicode_engine(run.log.value_or(""))) return pdf_or_error(std::move(run), engines.pdflatex, file, limits);
     if (!engines.lualatex) {
         run.cause += "; lualatex prints it, and is not installed (scripts/install-deps --pdf installs it)";
         return pdf_or_error(std::move(run), engines.pdflatex, file, limits);
     }
     run = run_tex(*engines.lualatex, latex, {}, limits);
-    if (const std::string character = missing_character(run.log); !run.pdf && !character.empty()) {
+    if (const std::string character = missing_character(run.log.value_or("")); !run.pdf && !character.empty()) {
         run.cause = fmt::format("no font of qtutor's PDFs has the character {}", character);
         run.keep_log = false;
     }

@@ -1,5 +1,9 @@
 #include "qtutor/core/base/utf8.hpp"
 
+#include <locale>
+#include <optional>
+#include <stdexcept>
+
 namespace qtutor {
 
 namespace {
@@ -61,6 +65,38 @@ std::size_t display_width(std::string_view text) {
         if (!is_combining_mark(c.code)) ++width;
     });
     return width;
+}
+
+namespace {
+
+// The C library's Unicode case tables (glibc's C.UTF-8), or nothing.
+const std::ctype<wchar_t>* unicode_ctype() {
+    static const std::optional<std::locale> locale = []() -> std::optional<std::locale> {
+        try {
+            return std::locale("C.UTF-8");
+        } catch (const std::runtime_error&) {
+            return std::nullopt;
+        }
+    }();
+    return locale ? &std::use_facet<std::ctype<wchar_t>>(*locale) : nullptr;
+}
+
+} // namespace
+
+std::u32string case_folded(std::string_view text) {
+    // A wchar_t of 2 bytes (Windows) cannot hold every code point: ASCII only there.
+    const std::ctype<wchar_t>* ctype = sizeof(wchar_t) == 4 ? unicode_ctype() : nullptr;
+    std::u32string folded;
+    for_each_codepoint(text, [&](const Utf8Char& c, std::size_t) {
+        char32_t code = c.code;
+        if (code < 0x80) {
+            if (code >= 'A' && code <= 'Z') code += 'a' - 'A';
+        } else if (ctype != nullptr) {
+            code = static_cast<char32_t>(ctype->tolower(static_cast<wchar_t>(code)));
+        }
+        folded += code;
+    });
+    return folded;
 }
 
 } // namespace qtutor

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace qtutor {
@@ -35,5 +36,11 @@ bool is_valid_utf8(std::string_view text);
 // one U+FFFD), none for combining marks (the accents of q̃, v̂, v⃗). A caret under
 // byte n of a line stands display_width(first n bytes) columns in.
 std::size_t display_width(std::string_view text);
+
+// The code points of text, each in lower case by Unicode's simple case mapping
+// (É and é, Ω and ω, Ж and ж), for telling which names a file system that ignores
+// case (macOS, Windows) would take as one. Only ASCII where the C library has no
+// C.UTF-8 locale.
+std::u32string case_folded(std::string_view text);
 
 } // namespace qtutor

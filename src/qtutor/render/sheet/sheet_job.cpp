@@ -16,6 +16,7 @@
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/base/random.hpp"
+#include "qtutor/core/base/utf8.hpp"
 #include "qtutor/core/generate/solved_exercises.hpp"
 #include "qtutor/render/key/answer_key_json.hpp"
 #include "qtutor/render/picture/sheet_pictures.hpp"
@@ -272,14 +273,11 @@ std::vector<VariantPlan> plan_variants(const std::vector<Student>& roster, const
     if (roster.empty()) return {VariantPlan{std::nullopt, {}, options.seed}};
     std::vector<VariantPlan> plans;
     // By the folder's name in lower case: on a file system that ignores case
-    // (macOS, Windows) 'Ann' and 'ann' are one folder.
-    std::map<std::string, std::string> id_of_folder;
+    // (macOS, Windows) 'Ann' and 'ann' are one folder, and so are 'Émile' and 'émile'.
+    std::map<std::u32string, std::string> id_of_folder;
     for (const Student& student : roster) {
         const std::string folder = safe_file_name(student.id);
-        std::string key = folder;
-        std::transform(key.begin(), key.end(), key.begin(),
-                       [](unsigned char c) { return c < 0x80 ? static_cast<char>(std::tolower(c)) : static_cast<char>(c); });
-        const auto [it, inserted] = id_of_folder.emplace(key, student.id);
+        const auto [it, inserted] = id_of_folder.emplace(case_folded(folder), student.id);
         if (!inserted) {
             const std::string other = safe_file_name(it->second);
             throw Error(fmt::format("{}: student ids '{}' and '{}' would share the folder '{}'{}", options.roster_name,
