@@ -279,9 +279,9 @@ OperandForm prompt_form(Kind kind, std::string_view prompt, const std::string& p
                   join(names));
 }
 
-SectionSpec parse_section(const Json& object, const std::string& path,
-                          std::vector<std::pair<Kind, std::vector<std::string>>>& prompts,
+SectionSpec parse_section(const Json& object, const std::string& path, SectionsContent& content,
                           std::set<std::string, std::less<>>& slugs) {
+    auto& prompts = content.prompts;
     check_keys(object, path, {"slug", "chapter", "title", "rule", "exercises"}, {"optional"});
     SectionSpec section;
     section.slug = text_at(object, "slug", path);
@@ -300,15 +300,32 @@ SectionSpec parse_section(const Json& object, const std::string& path,
     const Json& exercises = array_at(object, "exercises", path, false);
     for (std::size_t i = 0; i < exercises.size(); ++i) {
         const std::string epath = path + ".exercises[" + std::to_string(i) + "]";
-        check_keys(exercises[i], epath, {"kind", "points", "prompts"});
+        // A word problem (a story) tells a kind another section teaches, and is worth its points.
+        const bool story = exercises[i].contains("story");
+        if (story) {
+            check_keys(exercises[i], epath, {"story", "kind", "prompts"});
+        } else {
+            check_keys(exercises[i], epath, {"kind", "points", "prompts"});
+        }
+        if (i > 0 && story != !section.kinds.front().story.empty()) {
+            bad(epath, "a section has stories in all its exercises or in none");
+        }
         const std::string name = text_at(exercises[i], "kind", epath);
         const auto kind = kind_from_name(name);
         if (!kind) bad(epath + ".kind", "unknown kind \"" + name + "\"");
+        if (section.find_kind(*kind) != nullptr) bad(epath + ".kind", "kind \"" + name + "\" is twice in the section");
         for (const auto& [other, unused] : prompts) {
-            if (other == *kind) bad(epath + ".kind", "kind \"" + name + "\" is already in another section");
+            if (other == *kind && !story) bad(epath + ".kind", "kind \"" + name + "\" is already in another section");
         }
-        KindSpec kind_spec{*kind, {}, static_cast<int>(integer_at(exercises[i], "points", epath, 1, 100))};
-        if (const AnswerShape shape = kind_info(*kind).answer; !splits_into_whole_points(shape, kind_spec.points)) {
+        KindSpec kind_spec{*kind, {}, story ? 0 : static_cast<int>(integer_at(exercises[i], "points", epath, 1, 100))};
+        if (story) {
+            kind_spec.story = text_at(exercises[i], "story", epath);
+            if (!valid_slug(kind_spec.story)) bad(epath + ".story", "\"" + kind_spec.story + "\" is not a valid slug");
+            for (const auto& [other, unused] : content.story_prompts) {
+                if (other == kind_spec.story) bad(epath + ".story", "story \"" + other + "\" appears twice");
+            }
+        }
+        if (const AnswerShape shape = kind_info(*kind).answer; !story && !splits_into_whole_points(shape, kind_spec.points)) {
             const int unit = component_points_unit(shape);
             bad(epath + ".points", "a " + name + " answer is checked in " + std::to_string(unit) +
                                        " shares, so its points must be a multiple of " + std::to_string(unit));
@@ -321,8 +338,12 @@ SectionSpec parse_section(const Json& object, const std::string& path,
             texts.push_back(list[p].get<std::string>());
             kind_spec.prompt_forms.push_back(prompt_form(*kind, texts.back(), ppath));
         }
+        if (story) {
+            content.story_prompts.emplace_back(kind_spec.story, std::move(texts));
+        } else {
+            prompts.emplace_back(*kind, std::move(texts));
+        }
         section.kinds.push_back(std::move(kind_spec));
-        prompts.emplace_back(*kind, std::move(texts));
     }
     // resolve_sections reads a slug before a kind name: a slug naming another section's kind would hide it.
     if (const auto kind = kind_from_name(section.slug); kind && section.find_kind(*kind) == nullptr) {
@@ -351,7 +372,20 @@ SectionsContent parse_sections_content(std::string_view json_text) {
     std::set<std::string, std::less<>> slugs;
     for (std::size_t i = 0; i < sections.size(); ++i) {
         const std::string path = "sections[" + std::to_string(i) + "]";
-        result.spec.sections.push_back(parse_section(sections[i], path, result.prompts, slugs));
+        result.spec.sections.push_back(parse_section(sections[i], path, result, slugs));
+    }
+    // A story is worth what its kind is worth where the kind is taught.
+    for (std::size_t i = 0; i < result.spec.sections.size(); ++i) {
+        SectionSpec& section = result.spec.sections[i];
+        for (std::size_t k = 0; k < section.kinds.size(); ++k) {
+            KindSpec& story = section.kinds[k];
+            if (story.story.empty()) continue;
+            if (result.spec.section_of(story.kind) == nullptr) {
+                bad("sections[" + std::to_string(i) + "].exercises[" + std::to_string(k) + "].kind",
+                    "the story \"" + story.story + "\" tells a kind no section teaches");
+            }
+            story.points = result.spec.kind_points(story.kind);
+        }
     }
     const Json& difficulties = root.at("difficulties");
     check_keys(difficulties, "difficulties", {"easy", "medium", "hard"});
@@ -374,6 +408,27 @@ std::string_view prompt_template(Kind kind, int index) {
         return texts[static_cast<std::size_t>(index)];
     }
     throw std::out_of_range("no prompt for " + std::string(kind_info(kind).name));
+}
+
+std::string_view prompt_template(const Exercise& exercise) {
+    if (exercise.story.empty()) return prompt_template(exercise.problem.kind, exercise.prompt);
+    for (const auto& [story, texts] : catalog().story_prompts) {
+        if (story != exercise.story) continue;
+        if (exercise.prompt < 0 || static_cast<std::size_t>(exercise.prompt) >= texts.size()) {
+            throw std::out_of_range("no prompt " + std::to_string(exercise.prompt) + " for the story " + story);
+        }
+        return texts[static_cast<std::size_t>(exercise.prompt)];
+    }
+    throw std::out_of_range("no story " + exercise.story);
+}
+
+const KindSpec* find_story(std::string_view story) {
+    for (const SectionSpec& section : generator_spec().sections) {
+        for (const KindSpec& kind : section.kinds) {
+            if (!kind.story.empty() && kind.story == story) return &kind;
+        }
+    }
+    return nullptr;
 }
 
 int prompt_count(Kind kind) {

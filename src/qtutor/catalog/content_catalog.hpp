@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "qtutor/core/generate/generator_spec.hpp"
+#include "qtutor/core/model/exercise.hpp"
 #include "qtutor/core/model/kind.hpp"
 
 namespace qtutor {
@@ -16,6 +17,8 @@ namespace qtutor {
 struct SectionsContent {
     GeneratorSpec spec;
     std::vector<std::pair<Kind, std::vector<std::string>>> prompts;
+    // The wordings of each word problem (KindSpec::story), by the story's name.
+    std::vector<std::pair<std::string, std::vector<std::string>>> story_prompts{};
 };
 
 // Parses and validates the text of a sections.json: every key known, every
@@ -31,6 +34,13 @@ const GeneratorSpec& generator_spec();
 // Prompt wording `index` of the kind, with placeholders in braces ("{q1}").
 // Throws std::out_of_range when the kind has no wording with that index.
 std::string_view prompt_template(Kind kind, int index);
+
+// The exercise's prompt wording: its story's (Exercise::story) or else its kind's.
+// Throws std::out_of_range like the overload above, or for an unknown story.
+std::string_view prompt_template(const Exercise& exercise);
+
+// The entry of the word problem named `story` ("robot-joint"), or nullptr.
+const KindSpec* find_story(std::string_view story);
 
 // The number of prompt wordings of the kind.
 int prompt_count(Kind kind);

@@ -119,7 +119,7 @@ json steps_call(const json& request) {
     const ReadItem read = read_item(request);
     const KeyItem& item = *read.checkable.item;
     // As `qtutor solve KIND OPERANDS` shows it, from the operands as the key gives them.
-    const Solution solution = solve(read_problem(item.kind, item.operands));
+    const Solution solution = solve_told(read_problem(item.kind, item.operands), item.story);
     const PrintOptions options = solve_print_options(solution, false, false);
     return {{"steps", render_text_steps(solution, options)},
             {"text", render_text(solution, options)},

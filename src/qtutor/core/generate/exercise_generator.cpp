@@ -240,7 +240,7 @@ std::vector<Exercise> generate_exercises(const std::vector<SectionPlan>& plan, c
                 }
                 if (!used.insert(canonical_key(*problem)).second) continue;
                 exercises.push_back({section.slug + "-" + std::to_string(index + 1), section.slug,
-                                     std::move(*problem), prompt});
+                                     std::move(*problem), prompt, kind_spec.story});
                 placed = true;
             }
             if (!placed) {

@@ -36,7 +36,8 @@ const SectionSpec* GeneratorSpec::find_section(std::string_view slug) const {
 
 const SectionSpec* GeneratorSpec::section_of(Kind kind) const {
     for (const auto& section : sections) {
-        if (section.find_kind(kind) != nullptr) return &section;
+        const KindSpec* found = section.find_kind(kind);
+        if (found != nullptr && found->story.empty()) return &section;
     }
     return nullptr;
 }

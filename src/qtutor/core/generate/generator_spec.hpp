@@ -35,6 +35,11 @@ struct KindSpec {
     // What an exercise of the kind is worth on a sheet unless the teacher says
     // otherwise: the work it asks for, a multiple of component_points_unit.
     int points = 1;
+    // The word problem this entry tells ("robot-joint"), or empty for the kind's own
+    // exercises. A story's prompts tell the kind's exercise in the story's words, and
+    // its worked solution begins with the step "story.<story>" that maps the story
+    // onto the kind; it is checked as the kind and worth the kind's points.
+    std::string story{};
 
     // How many prompt wordings the kind has.
     int prompt_count() const { return static_cast<int>(prompt_forms.size()); }
@@ -195,7 +200,7 @@ struct GeneratorSpec {
     const DifficultyRange& range(Difficulty difficulty) const { return difficulties[static_cast<std::size_t>(difficulty)]; }
     // The section with this slug, or nullptr.
     const SectionSpec* find_section(std::string_view slug) const;
-    // The section that has this kind, or nullptr.
+    // The section that teaches this kind (its own exercises, not a story of it), or nullptr.
     const SectionSpec* section_of(Kind kind) const;
     // What an exercise of the kind is worth by default (its KindSpec's points).
     // Throws std::logic_error for a kind no section has.

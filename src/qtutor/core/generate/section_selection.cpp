@@ -36,6 +36,7 @@ std::string valid_names(const GeneratorSpec& spec) {
             chapters += (chapters.empty() ? "" : ", ") + section.chapter;
         }
         for (const KindSpec& kind : section.kinds) {
+            if (!kind.story.empty()) continue; // a story's kind is named by the section that teaches it
             const std::string name(kind_info(kind.kind).name);
             if (spec.find_section(name) == nullptr) kinds += (kinds.empty() ? "" : ", ") + name;
         }

@@ -5,13 +5,21 @@
 
 namespace qtutor {
 
+Solution solve_told(const Problem& problem, std::string_view story) {
+    Solution solution = solve(problem);
+    if (!story.empty()) {
+        solution.steps.insert(solution.steps.begin(), Step{"story." + std::string(story), solution.given, {}});
+    }
+    return solution;
+}
+
 namespace {
 
 std::vector<SolvedExercise> solve_all(std::vector<Exercise> exercises, const GeneratorSpec& spec) {
     std::vector<SolvedExercise> solved;
     solved.reserve(exercises.size());
     for (auto& exercise : exercises) {
-        Solution solution = solve(exercise.problem);
+        Solution solution = solve_told(exercise.problem, exercise.story);
         const Kind kind = exercise.problem.kind;
         solved.push_back({std::move(exercise), std::move(solution), spec.kind_points(kind)});
     }

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "qtutor/core/generate/exercise_generator.hpp"
@@ -17,6 +18,11 @@ struct SolvedExercise {
     Solution solution;
     int points = 1; // its worth on the sheet: its kind's default, or the teacher's (PointsRule)
 };
+
+// The worked solution of a problem told as the word problem `story` (KindSpec::story):
+// `qtutor solve`'s solution with the step that maps the story onto the kind first,
+// the phrase "story.<story>" with the given operands as its math. No story: solve(problem).
+Solution solve_told(const Problem& problem, std::string_view story);
 
 // The exercises generate_exercises makes from these arguments, each with the
 // solution `qtutor solve` gives, in the same order. Throws what

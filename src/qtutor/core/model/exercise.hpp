@@ -14,8 +14,11 @@ struct Exercise {
     // The slug of the section it belongs to ("norm").
     std::string section;
     Problem problem;
-    // Index of the prompt wording of problem.kind in content/sections.json.
+    // Index of the prompt wording of problem.kind in content/sections.json (of the
+    // story's wordings when `story` is set).
     int prompt = 0;
+    // The word problem it is told as ("robot-joint"; KindSpec::story), or empty.
+    std::string story{};
 };
 
 } // namespace qtutor

@@ -5,6 +5,7 @@
 
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
+#include "qtutor/core/generate/solved_exercises.hpp"
 #include "qtutor/core/base/random.hpp"
 #include "qtutor/core/solve/solve.hpp"
 
@@ -117,8 +118,9 @@ void PracticeSession::draw_next() {
         problem = draw_problem(planned.kind, m_options.difficulty, *m_spec, rng, form);
     }
     m_used.insert(canonical_key(problem));
-    item.solution = solve(problem);
-    item.exercise = Exercise{section.slug + "-" + std::to_string(item.number), section.slug, std::move(problem), prompt};
+    item.solution = solve_told(problem, kind_spec.story);
+    item.exercise = Exercise{section.slug + "-" + std::to_string(item.number), section.slug, std::move(problem), prompt,
+                             kind_spec.story};
     m_items.push_back(std::move(item));
 }
 

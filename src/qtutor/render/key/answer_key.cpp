@@ -6,6 +6,7 @@
 
 #include "qtutor/core/base/errors.hpp"
 #include "qtutor/core/input/problem_reader.hpp"
+#include "qtutor/core/generate/solved_exercises.hpp"
 #include "qtutor/core/solve/solve.hpp"
 
 namespace qtutor {
@@ -61,7 +62,7 @@ const KeyVariant& AnswerKey::variant(const std::optional<std::string>& student_i
 CheckableItem AnswerKey::checkable(const KeyItem& item, WorkedSteps steps) const {
     try {
         Problem problem = read_problem(item.kind, item.operands);
-        if (steps == WorkedSteps::Recorded) return CheckableItem{&item, solve(problem)};
+        if (steps == WorkedSteps::Recorded) return CheckableItem{&item, solve_told(problem, item.story)};
         Answer answer = solve_answer(problem);
         return CheckableItem{&item, Solution{std::move(problem), {}, {}, std::move(answer), {}}};
     } catch (const Error& e) {

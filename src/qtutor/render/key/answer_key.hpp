@@ -21,6 +21,7 @@ struct KeyItem {
     Kind kind = Kind::Parts;
     int points = 1;
     std::vector<std::string> operands; // as `qtutor solve KIND OPERANDS...` reads them
+    std::string story;                 // the word problem it is told as (parameters.story), or empty
     CheckPolicy policy;                // from the item's "check"
 };
 

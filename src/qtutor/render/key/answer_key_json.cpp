@@ -111,6 +111,8 @@ json answer_key_item(const SolvedExercise& item, int number, const PrintOptions&
     out["parameters"] = {{"operand_names", std::move(operand_list)},
                          {"operands", solve_operands(exercise.problem)},
                          {"prompt_index", exercise.prompt}};
+    // Only a word problem has one: the keys of the other items stay as they were.
+    if (!exercise.story.empty()) out["parameters"]["story"] = exercise.story;
     out["prompt"] = {{"text", render_prompt(exercise, PromptSyntax::Unicode, options)},
                      {"markdown", render_prompt(exercise, PromptSyntax::Markdown, options)},
                      {"latex", render_prompt(exercise, PromptSyntax::Latex, options)}};

@@ -1,5 +1,6 @@
 #include "qtutor/render/key/key_fields.hpp"
 
+#include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/core/check/answer_checker.hpp"
 
 namespace qtutor::detail {
@@ -59,6 +60,15 @@ KeyItem read_item_fields(const ItemFields& f, json& item, json& stored_answer) {
     }
     for (std::size_t i = 0; i < operands.size(); ++i) {
         k.operands.push_back(f.string(fmt::format("parameters.operands.{}", i), max_operand_length));
+    }
+    if (const json& parameters = f.field("parameters"); parameters.is_object() && parameters.contains("story")) {
+        k.story = f.string("parameters.story", max_id_length);
+        const KindSpec* story = find_story(k.story);
+        if (story == nullptr) f.fail("parameters.story", fmt::format("unknown word problem '{}'", k.story));
+        if (story->kind != k.kind) {
+            f.fail("parameters.story", fmt::format("the word problem '{}' is a {} exercise, not {}", k.story,
+                                                   kind_info(story->kind).name, kind_name));
+        }
     }
 
     const AnswerShape shape = f.shape("check.shape");

@@ -68,7 +68,7 @@ public:
 
     // The prompt wording with every placeholder as math; words HTML-escaped.
     std::string prompt(const Exercise& exercise) const {
-        const std::string_view wording = prompt_template(exercise.problem.kind, exercise.prompt);
+        const std::string_view wording = prompt_template(exercise);
         std::string out;
         std::size_t pos = 0;
         // content_catalog has checked that braces pair up and name known placeholders.

@@ -131,7 +131,7 @@ Expr prompt_operand(const Problem& problem, std::string_view placeholder) {
 }
 
 std::string render_prompt(const Exercise& exercise, PromptSyntax syntax, const PrintOptions& options) {
-    const std::string_view wording = prompt_template(exercise.problem.kind, exercise.prompt);
+    const std::string_view wording = prompt_template(exercise);
     std::string out;
     std::size_t pos = 0;
     // content_catalog has checked that braces pair up and name known placeholders.
