@@ -65,7 +65,7 @@ target_link_libraries(test_render PRIVATE qtutor_render GTest::gtest_main qtutor
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 
 # The real content/sections.json: parsed and validated.
-add_executable(test_content catalog/test_content_catalog.cpp catalog/test_mistake_catalog.cpp)
+add_executable(test_content catalog/test_content_catalog.cpp catalog/test_mistake_catalog.cpp catalog/test_word_problems.cpp)
 target_include_directories(test_content PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_content PRIVATE qtutor_render qtutor_content GTest::gtest_main qtutor_warnings)
 gtest_discover_tests(test_content DISCOVERY_TIMEOUT 60)
@@ -77,6 +77,7 @@ set(QTUTOR_TEST_CLI_SOURCES
   cli/test_grade_command.cpp
   cli/test_units_compose_command.cpp
   cli/test_from_matrix_command.cpp
+  cli/test_word_problems_command.cpp
   cli/test_hostile_inputs.cpp
   cli/test_input_limits.cpp
   cli/test_output_files.cpp

@@ -70,15 +70,19 @@ TEST(ContentCatalog, ParsesAndHasTheFourteenSectionsInOrder) {
     EXPECT_EQ(chapters, (std::vector<std::string>{"1", "2", "2", "3", "4", "5.a", "5.b", "5.c", "6", "7", "8", "9.a",
                                                   "9.b", "10"}));
     // Issue 16's, after the chapter's fourteen: `all` leaves them out.
-    EXPECT_EQ(optional, (std::vector<std::string>{"units", "compose", "from-matrix"}));
-    EXPECT_EQ(spec.sections.size(), 17U);
+    EXPECT_EQ(optional, (std::vector<std::string>{"units", "compose", "from-matrix", "word-problems"}));
+    EXPECT_EQ(spec.sections.size(), 18U);
     EXPECT_EQ(resolve_sections({"all"}, spec), slugs);
 }
 
-TEST(ContentCatalog, EveryKindIsInExactlyOneSection) {
+TEST(ContentCatalog, EveryKindIsTaughtInExactlyOneSection) {
     for (const KindInfo& info : all_kinds()) {
         int sections = 0;
-        for (const auto& s : generator_spec().sections) sections += s.find_kind(info.kind) != nullptr ? 1 : 0;
+        for (const auto& s : generator_spec().sections) {
+            const KindSpec* k = s.find_kind(info.kind);
+            // A word problem tells a kind again, as a story (test_word_problems.cpp).
+            sections += k != nullptr && k->story.empty() ? 1 : 0;
+        }
         EXPECT_EQ(sections, 1) << info.name;
     }
     EXPECT_EQ(section_of(Kind::Rodrigues).slug, "matrix");
@@ -126,9 +130,9 @@ TEST(ContentCatalog, GeneratesFromTheRealSpec) {
     for (const auto& s : generator_spec().sections) all.push_back(s.slug);
     for (const Difficulty d : all_difficulties) {
         const auto exercises = generate_exercises(all, 3, d, generator_spec(), 42);
-        ASSERT_EQ(exercises.size(), 17u * 3u);
+        ASSERT_EQ(exercises.size(), 18u * 3u);
         for (const auto& e : exercises) {
-            const Names names = names_in(prompt_template(e.problem.kind, e.prompt));
+            const Names names = names_in(prompt_template(e));
             EXPECT_EQ(names.contains("axis") || names.contains("axis1"), e.problem.axis.has_value()) << e.id;
             EXPECT_EQ(names.contains("q"), e.problem.quaternions.size() == 1) << e.id;
         }

@@ -137,7 +137,7 @@ TEST(Generators, SameSeedGivesIdenticalExercises) {
     for (const Difficulty d : all_difficulties) {
         const auto a = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
         const auto b = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
-        ASSERT_EQ(a.size(), 17u * 4u); // the chapter's fourteen sections and issue 16's three
+        ASSERT_EQ(a.size(), 18u * 4u); // the chapter's fourteen sections and issue 16's four
         EXPECT_EQ(keys_of(a), keys_of(b)) << difficulty_name(d);
     }
 }
