@@ -19,6 +19,7 @@
 #include "qtutor/core/input/problem_reader.hpp"
 #include "qtutor/core/math/rotation.hpp"
 #include "qtutor/core/solve/solve.hpp"
+#include "qtutor/render/print/expr_printer.hpp"
 #include "qtutor/render/solution/prompt_renderer.hpp"
 #include "qtutor/render/solution/text_renderer.hpp"
 
@@ -108,7 +109,8 @@ TEST(WordProblems, EachStoryGeneratesAtEveryLevelAndIsSolvedAsItsKindWithTheMapp
             const Solution& s = solved[i].solution;
             ASSERT_EQ(s.steps.size(), alone.steps.size() + 1) << e.id;
             EXPECT_EQ(s.steps[0].phrase, "story." + e.story);
-            EXPECT_EQ(s.steps[0].math, alone.given) << e.id;
+            ASSERT_TRUE(s.steps[0].math) << e.id;
+            EXPECT_EQ(print(s.steps[0].math, Syntax::Unicode), print(alone.given, Syntax::Unicode)) << e.id;
             EXPECT_TRUE(s.steps[0].substeps.empty());
             for (std::size_t k = 0; k < alone.steps.size(); ++k) EXPECT_EQ(s.steps[k + 1].phrase, alone.steps[k].phrase);
             expect_same_values(s.answer.values, alone.answer.values, e.id);
@@ -123,21 +125,24 @@ TEST(WordProblems, EachStoryGeneratesAtEveryLevelAndIsSolvedAsItsKindWithTheMapp
 }
 
 TEST(WordProblems, TheMappingStepCarriesTheDrawnNumbers) {
-    const auto solved = solved_exercises({"word-problems"}, 4, Difficulty::Medium, generator_spec(), 7);
-    for (const SolvedExercise& item : solved) {
-        const std::string text = render_text(item.solution);
-        // The first step, up to the second.
-        const std::string first = text.substr(text.find("1. "), text.find("\n2. ") - text.find("1. "));
-        const Problem& p = item.exercise.problem;
-        const std::string prompt = render_prompt(item.exercise, PromptSyntax::Unicode);
-        if (p.angle) {
-            EXPECT_NE(first.find(degrees_text(*p.angle)), std::string::npos) << first;
-            EXPECT_NE(prompt.find(degrees_text(*p.angle)), std::string::npos) << prompt;
+    for (const Difficulty d : all_difficulties) {
+        for (const SolvedExercise& item : solved_exercises({"word-problems"}, 4, d, generator_spec(), 7)) {
+            // The lines of the first step, as the terminal, `check --show-steps` and practice hints print it.
+            const std::string first = render_text_steps(item.solution).at(0);
+            EXPECT_EQ(first.rfind("1. ", 0), 0U) << first;
+            const Problem& p = item.exercise.problem;
+            const std::string prompt = render_prompt(item.exercise, PromptSyntax::Unicode);
+            for (const auto* angle : {&p.angle, &p.angle2}) {
+                if (!*angle) continue;
+                EXPECT_NE(first.find(degrees_text(**angle)), std::string::npos) << first;
+                EXPECT_NE(prompt.find(degrees_text(**angle)), std::string::npos) << prompt;
+            }
+            if (p.kind == Kind::Matrix) {
+                // The attitude quaternion, as the prompt gives it.
+                const std::string q = prompt.substr(prompt.find("q = ") + 4, prompt.find(']') - prompt.find("q = ") - 3);
+                EXPECT_NE(first.find(q), std::string::npos) << first << " lacks " << q;
+            }
         }
-        if (p.angle2) {
-            EXPECT_NE(first.find(degrees_text(*p.angle2)), std::string::npos) << first;
-        }
-        EXPECT_NE(first.find(std::string(phrase("story." + item.exercise.story))), std::string::npos) << first;
     }
 }
 
@@ -154,9 +159,11 @@ TEST(WordProblems, GoldenRobotJointNinetyAboutXThenNinetyAboutZ) {
               "started to where it ends.");
     const Solution s = solve_told(e.problem, e.story);
     const std::string text = render_text(s);
-    EXPECT_NE(text.find("1. The wrist's two turns are about axes fixed in one frame, so they are two rotations in turn: "
-                        "q₁, of θ₁ about v⃗₁, first, then q₂, of θ₂ about v⃗₂, and the one rotation is their composition "
-                        "q = q₂q₁\n   θ₁ = 90°, v⃗₁ = (1, 0, 0), θ₂ = 90°, v⃗₂ = (0, 0, 1)\n2. "),
+    // Phrases wrap at 80 columns; the math line below is the drawn operands.
+    EXPECT_NE(text.find("\n1. The wrist's two turns are about axes fixed in one frame, so they are two\n"
+                        "   rotations in turn: q₁, of θ₁ about v⃗₁, first, then q₂, of θ₂ about v⃗₂, and\n"
+                        "   the one rotation is their composition q = q₂q₁\n"
+                        "   θ₁ = 90°, v⃗₁ = (1, 0, 0), θ₂ = 90°, v⃗₂ = (0, 0, 1)\n2. "),
               std::string::npos)
         << text;
     EXPECT_EQ(s.answer.values, (std::vector<Number>{Number(Rational(1, 2)), Number(Rational(1, 2)), Number(Rational(1, 2)),

@@ -15,10 +15,6 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <valijson/adapters/nlohmann_json_adapter.hpp>
-#include <valijson/schema.hpp>
-#include <valijson/schema_parser.hpp>
-#include <valijson/validator.hpp>
 
 #include "qtutor/catalog/content_catalog.hpp"
 #include "qtutor/core/generate/exercise_generator.hpp"
@@ -26,6 +22,7 @@
 #include "qtutor/render/key/policy_text.hpp"
 #include "qtutor/render/sheet/sheet_job.hpp"
 #include "qtutor/render/text/markdown_text.hpp"
+#include "support/answer_key_schema.hpp"
 #include "support/required_tool.hpp"
 #include "support/run_process.hpp"
 #include "support/scratch_folder.hpp"
@@ -153,16 +150,8 @@ TEST(SheetCommand, AnswerKeyValidatesAgainstItsSchema) {
     ASSERT_EQ(sheet({"--out", out.string(), "--students", roster.string(), "--formats", "json", "--difficulty", "hard"})
                   .status,
               0);
-    const json schema_document = json::parse(read_file(fs::path(QTUTOR_SCHEMA_DIR) / "answer-key.v1.schema.json"));
-    valijson::Schema schema;
-    valijson::SchemaParser parser;
-    valijson::adapters::NlohmannJsonAdapter schema_adapter(schema_document);
-    parser.populateSchema(schema_adapter, schema);
     const json key = json::parse(read_file(out / "answer-key.json"));
-    valijson::Validator validator;
-    valijson::ValidationResults results;
-    valijson::adapters::NlohmannJsonAdapter key_adapter(key);
-    EXPECT_TRUE(validator.validate(schema, key_adapter, &results)) << results.numErrors() << " schema errors";
+    EXPECT_EQ(qtutor::testing::answer_key_schema_errors(key), 0U);
     EXPECT_EQ(key["variants"][1]["student"]["name"], "Wei \"W\" Chen");
 }
 

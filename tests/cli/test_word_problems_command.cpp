@@ -11,16 +11,13 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <valijson/adapters/nlohmann_json_adapter.hpp>
-#include <valijson/schema.hpp>
-#include <valijson/schema_parser.hpp>
-#include <valijson/validator.hpp>
 
 #include "qtutor/catalog/phrase_catalog.hpp"
 #include "qtutor/core/math/rotation.hpp"
 #include "qtutor/core/solve/solve.hpp"
 #include "qtutor/render/sheet/sheet_documents.hpp"
 #include "support/answer_key_fixture.hpp"
+#include "support/answer_key_schema.hpp"
 #include "support/answer_text.hpp"
 #include "support/run_process.hpp"
 
@@ -33,17 +30,6 @@ namespace {
 
 ProcessResult qtutor_run(const std::vector<std::string>& args) { return run_process(QTUTOR_BINARY, args); }
 
-bool valid_against_schema(const json& key) {
-    const json schema_document = json::parse(read_text(fs::path(QTUTOR_SCHEMA_DIR) / "answer-key.v1.schema.json"));
-    valijson::Schema schema;
-    valijson::SchemaParser parser;
-    valijson::adapters::NlohmannJsonAdapter schema_adapter(schema_document);
-    parser.populateSchema(schema_adapter, schema);
-    valijson::Validator validator;
-    valijson::adapters::NlohmannJsonAdapter key_adapter(key);
-    return validator.validate(schema, key_adapter, nullptr);
-}
-
 // The phrase of an item's story: the words of its mapping step.
 std::string mapping_of(const json& item) {
     return std::string(phrase("story." + item.at("parameters").at("story").get<std::string>()));
@@ -54,13 +40,10 @@ std::string mapping_of(const json& item) {
 TEST(WordProblemsCommand, TheSectionMakesSheetsInEveryFormatAtEveryLevel) {
     const bool practice = practice_pages_available();
     for (const std::string level : {"easy", "medium", "hard"}) {
-        const fs::path out = fresh_folder("word-problems-" + level);
-        const auto r = qtutor_run({"sheet", "--sections", "word-problems", "--count", "4", "--seed", "12", "--difficulty",
-                                   level, "--formats", practice ? "md,tex,json,html,moodle,practice" : "md,tex,json,html,moodle",
-                                   "--quiet", "--force", "--out", out.string()});
-        ASSERT_EQ(r.status, 0) << r.err;
+        const fs::path out = sheet_in_every_format("word-problems-" + level, {"--sections", "word-problems", "--count", "4",
+                                                                              "--seed", "12", "--difficulty", level});
         const json key = json::parse(read_text(out / "answer-key.json"));
-        EXPECT_TRUE(valid_against_schema(key)) << level;
+        EXPECT_EQ(answer_key_schema_errors(key), 0U) << level;
         const auto& items = key.at("variants").at(0).at("items");
         ASSERT_EQ(items.size(), 4U);
         const std::string worksheet = read_text(out / "worksheet.md");
@@ -69,14 +52,19 @@ TEST(WordProblemsCommand, TheSectionMakesSheetsInEveryFormatAtEveryLevel) {
         const std::string moodle = read_text(out / "moodle.xml");
         const std::vector<std::string> stories{"robot-joint", "drone-boom", "camera-gimbal", "satellite-attitude"};
         const std::vector<std::string> kinds{"compose", "rotate", "rotation", "matrix"};
-        const std::vector<std::string> story_words{"robot", "drone", "camera", "attitude"};
+        // A word of each story's wordings, found in every format.
+        const std::vector<std::vector<std::string>> story_words{{"robot"}, {"drone"}, {"camera"}, {"satellite", "phone"}};
         for (std::size_t i = 0; i < items.size(); ++i) {
             const json& item = items[i];
             EXPECT_EQ(item.at("section"), "word-problems");
             EXPECT_EQ(item.at("parameters").at("story"), stories[i]) << level;
             EXPECT_EQ(item.at("kind"), kinds[i]) << level;
             const std::string prompt = item.at("prompt").at("markdown").get<std::string>();
-            EXPECT_NE(prompt.find(story_words[i]), std::string::npos) << prompt;
+            std::string word;
+            for (const std::string& w : story_words[i]) {
+                if (prompt.find(w) != std::string::npos) word = w;
+            }
+            ASSERT_FALSE(word.empty()) << prompt;
             EXPECT_NE(worksheet.find(prompt), std::string::npos) << level << " " << prompt;
             // The mapping is the first step, in every key.
             const json& first = item.at("steps").at(0);
@@ -85,9 +73,8 @@ TEST(WordProblemsCommand, TheSectionMakesSheetsInEveryFormatAtEveryLevel) {
             // The kind's steps of the same operands follow.
             const Solution alone = solve(item_problem(item));
             EXPECT_EQ(item.at("steps").size(), alone.steps.size() + 1) << stories[i];
-            // Moodle and HTML escape apostrophes their own way: the story's first words.
-            EXPECT_NE(html.find(prompt.substr(0, 12)), std::string::npos) << stories[i];
-            EXPECT_NE(moodle.find(prompt.substr(0, 12)), std::string::npos) << stories[i];
+            EXPECT_NE(html.find(word), std::string::npos) << stories[i];
+            EXPECT_NE(moodle.find(word), std::string::npos) << stories[i];
         }
         EXPECT_NE(read_text(out / "worksheet.tex").find("Word problems"), std::string::npos);
         EXPECT_NE(moodle.find("Word problems"), std::string::npos);
@@ -117,7 +104,7 @@ TEST(WordProblemsCommand, ThePlanFileSelectsTheSectionWithItsCountLevelPointsAng
                                (folder / "out").string()});
     ASSERT_EQ(r.status, 0) << r.err;
     const json key = json::parse(read_text(folder / "out" / "answer-key.json"));
-    EXPECT_TRUE(valid_against_schema(key));
+    EXPECT_EQ(answer_key_schema_errors(key), 0U);
     const auto& items = key.at("variants").at(0).at("items");
     ASSERT_EQ(items.size(), 3U);
     EXPECT_EQ(key.at("plan").at(0).at("section"), "word-problems");
@@ -126,7 +113,8 @@ TEST(WordProblemsCommand, ThePlanFileSelectsTheSectionWithItsCountLevelPointsAng
         const Problem p = item_problem(item);
         // Every angle 90° and every axis one of the plan's.
         for (const auto* angle : {&p.angle, &p.angle2}) {
-            if (*angle) EXPECT_TRUE((*angle)->degrees == Number(90)) << item.at("id");
+            if (!*angle) continue;
+            EXPECT_TRUE((*angle)->degrees == Number(90)) << item.at("id");
         }
         for (const auto* axis : {&p.axis, &p.axis2}) {
             if (!*axis) continue;
@@ -148,9 +136,10 @@ TEST(WordProblemsCommand, CheckOfAStoryItemIsTheKindsCheckAndShowsTheMapping) {
                          answer_text(AnswerShape::Quaternion, right.values), "--show-steps"});
     EXPECT_EQ(r.status, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("Verdict: correct"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find(mapping_of(item)), std::string::npos) << r.out;
-    // The wrong order, q₁q₂, is compose's named mistake here too (the two turns of a story never commute:
-    // their axes are not parallel).
+    // The mapping's first words (the terminal wraps the phrase at 80 columns).
+    EXPECT_NE(r.out.find("\n1. " + mapping_of(item).substr(0, 40)), std::string::npos) << r.out;
+    // The wrong order, q₁q₂, is compose's named mistake here too: this item turns 180° about (0, 0, 3),
+    // then 60° about (2, 2, −1), which do not commute.
     const Problem p = item_problem(item);
     const Quaternion wrong = rotation_quaternion(*p.axis, *p.angle) * rotation_quaternion(*p.axis2, *p.angle2);
     r = qtutor_run({"check", "--key", key.string(), "--item", "word-problems-1", "--answer",

@@ -14,6 +14,7 @@
 #include "qtutor/core/model/kind.hpp"
 #include "qtutor/core/input/problem_reader.hpp"
 #include "qtutor/core/solve/solve.hpp"
+#include "qtutor/render/sheet/sheet_documents.hpp"
 #include "support/run_process.hpp"
 #include "support/scratch_folder.hpp"
 
@@ -42,6 +43,18 @@ inline std::filesystem::path make_key(const std::filesystem::path& folder, std::
     const auto r = run_process(QTUTOR_BINARY, args);
     if (r.status != 0) throw std::runtime_error("qtutor sheet failed: " + r.err);
     return folder / "answer-key.json";
+}
+
+// `qtutor sheet` with `args` in every format (practice too where the module is built) into a
+// fresh folder of this name: the folder.
+inline std::filesystem::path sheet_in_every_format(const std::string& name, std::vector<std::string> args) {
+    const std::filesystem::path folder = fresh_folder(name);
+    args.insert(args.begin(), {"sheet", "--formats", practice_pages_available() ? "md,tex,json,html,moodle,practice"
+                                                                                 : "md,tex,json,html,moodle",
+                               "--quiet", "--force", "--out", folder.string()});
+    const auto r = run_process(QTUTOR_BINARY, args);
+    if (r.status != 0) throw std::runtime_error("qtutor sheet failed: " + r.err);
+    return folder;
 }
 
 // The item with this id in the key's variant of the student (or its only variant).
