@@ -162,3 +162,12 @@ TEST(WordProblemsCommand, AKeyNamingAnUnknownStoryOrAnotherKindsIsRefusedInOneLi
         EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
     }
 }
+
+TEST(WordProblemsCommand, PracticeAtTheTerminalTellsTheStoryAndHintsTheMappingFirst) {
+    const auto r = run_process(QTUTOR_BINARY, {"practice", "--sections", "word-problems", "--seed", "4"}, "hint\nquit\n");
+    EXPECT_EQ(r.status, 0) << r.err;
+    // With seed 4 the first exercise is the robot joint, and its first hint the mapping.
+    EXPECT_NE(r.out.find("A robot's wrist joint turns first by"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Hint 1 of"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(":\n1. The wrist's two turns are about axes fixed in one frame"), std::string::npos) << r.out;
+}

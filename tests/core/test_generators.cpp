@@ -441,11 +441,12 @@ TEST(ResolveSections, SlugsChapterNumbersKindsAndAll) {
     EXPECT_EQ(resolve_sections({"rodrigues", "exp"}, generator_spec()), (V{"matrix:rodrigues", "exponential"}));
     EXPECT_EQ(resolve_sections({"norm:length"}, generator_spec()), (V{"norm:length"}));
     EXPECT_EQ(resolve_sections({"sums:combine+add"}, generator_spec()), (V{"sums"}));
-    // `all` and chapter numbers leave out the optional sections, units, compose and from-matrix.
+    // `all` and chapter numbers leave out the optional sections, units, compose, from-matrix and word-problems.
     V chapter = all_slugs();
     std::erase(chapter, "units");
     std::erase(chapter, "compose");
     std::erase(chapter, "from-matrix");
+    std::erase(chapter, "word-problems");
     EXPECT_EQ(resolve_sections({"all"}, generator_spec()), chapter);
     EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).front(), "rotate");
     EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).size(), 14u);

@@ -52,7 +52,8 @@ std::vector<PromptCase> all_prompt_cases() {
             for (int p = 0; p < kind.prompt_count(); ++p) {
                 for (const Difficulty d : all_difficulties) {
                     Problem problem = draw_problem(kind.kind, d, spec, rng, kind.prompt_forms[static_cast<std::size_t>(p)]);
-                    cases.push_back({Exercise{section.slug + "-1", section.slug, std::move(problem), p}, d});
+                    // A story's wordings too (word problems), told as its story.
+                    cases.push_back({Exercise{section.slug + "-1", section.slug, std::move(problem), p, kind.story}, d});
                 }
             }
         }
@@ -142,7 +143,7 @@ TEST(PromptRenderer, EveryKindsEveryPromptRendersInAllSyntaxes) {
     markdown_options.latex_breaks = false;
     for (const auto& [exercise, difficulty] : cases) {
         const Kind kind = exercise.problem.kind;
-        const std::string wording(prompt_template(kind, exercise.prompt));
+        const std::string wording(prompt_template(exercise));
         SCOPED_TRACE(std::string(kind_info(kind).name) + " prompt " + std::to_string(exercise.prompt) + " " +
                      std::string(difficulty_name(difficulty)));
         const std::string text = render_prompt(exercise, PromptSyntax::Unicode);
