@@ -28,8 +28,6 @@ using namespace qtutor::testing;
 
 namespace {
 
-ProcessResult qtutor_run(const std::vector<std::string>& args) { return run_process(QTUTOR_BINARY, args); }
-
 // The phrase of an item's story: the words of its mapping step.
 std::string mapping_of(const json& item) {
     return std::string(phrase("story." + item.at("parameters").at("story").get<std::string>()));
@@ -100,7 +98,7 @@ TEST(WordProblemsCommand, ThePlanFileSelectsTheSectionWithItsCountLevelPointsAng
     const fs::path plan = write_text(folder / "plan.json", R"({"sections": [
   {"section": "word-problems", "count": 3, "difficulty": "easy", "points": 10, "angles": [90], "axes": [[0, 0, 1], [1, 0, 0]]}
 ]})");
-    const auto r = qtutor_run({"sheet", "--plan", plan.string(), "--seed", "3", "--formats", "json,md", "--quiet", "--out",
+    const auto r = run_qtutor({"sheet", "--plan", plan.string(), "--seed", "3", "--formats", "json,md", "--quiet", "--out",
                                (folder / "out").string()});
     ASSERT_EQ(r.status, 0) << r.err;
     const json key = json::parse(read_text(folder / "out" / "answer-key.json"));
@@ -132,7 +130,7 @@ TEST(WordProblemsCommand, CheckOfAStoryItemIsTheKindsCheckAndShowsTheMapping) {
     const json item = key_item(key, "word-problems-1");
     ASSERT_EQ(item.at("kind"), "compose");
     const Answer right = solve(item_problem(item)).answer;
-    auto r = qtutor_run({"check", "--key", key.string(), "--item", "word-problems-1", "--answer",
+    auto r = run_qtutor({"check", "--key", key.string(), "--item", "word-problems-1", "--answer",
                          answer_text(AnswerShape::Quaternion, right.values), "--show-steps"});
     EXPECT_EQ(r.status, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("Verdict: correct"), std::string::npos) << r.out;
@@ -142,7 +140,7 @@ TEST(WordProblemsCommand, CheckOfAStoryItemIsTheKindsCheckAndShowsTheMapping) {
     // then 60° about (2, 2, −1), which do not commute.
     const Problem p = item_problem(item);
     const Quaternion wrong = rotation_quaternion(*p.axis, *p.angle) * rotation_quaternion(*p.axis2, *p.angle2);
-    r = qtutor_run({"check", "--key", key.string(), "--item", "word-problems-1", "--answer",
+    r = run_qtutor({"check", "--key", key.string(), "--item", "word-problems-1", "--answer",
                     answer_text(AnswerShape::Quaternion, {wrong.w, wrong.x, wrong.y, wrong.z}), "--format", "json"});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     EXPECT_EQ(json::parse(r.out).at("mistake").at("key"), "compose.order") << r.out;
@@ -156,7 +154,7 @@ TEST(WordProblemsCommand, AKeyNamingAnUnknownStoryOrAnotherKindsIsRefusedInOneLi
     for (const std::string story : {"no-such-story", "drone-boom"}) {
         parameters["story"] = story;
         const fs::path edited = write_text(folder / ("edited-" + story + ".json"), document.dump());
-        const auto r = qtutor_run({"check", "--key", edited.string(), "--item", "word-problems-1", "--answer", "[1,0,0,0]"});
+        const auto r = run_qtutor({"check", "--key", edited.string(), "--item", "word-problems-1", "--answer", "[1,0,0,0]"});
         EXPECT_EQ(r.status, 2) << story << ": " << r.out;
         EXPECT_NE(r.err.find("parameters.story"), std::string::npos) << r.err;
         EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
@@ -164,7 +162,7 @@ TEST(WordProblemsCommand, AKeyNamingAnUnknownStoryOrAnotherKindsIsRefusedInOneLi
 }
 
 TEST(WordProblemsCommand, PracticeAtTheTerminalTellsTheStoryAndHintsTheMappingFirst) {
-    const auto r = run_process(QTUTOR_BINARY, {"practice", "--sections", "word-problems", "--seed", "4"}, "hint\nquit\n");
+    const auto r = run_qtutor({"practice", "--sections", "word-problems", "--seed", "4"}, "hint\nquit\n");
     EXPECT_EQ(r.status, 0) << r.err;
     // With seed 4 the first exercise is the robot joint, and its first hint the mapping.
     EXPECT_NE(r.out.find("A robot's wrist joint turns first by"), std::string::npos) << r.out;

@@ -45,6 +45,11 @@ inline std::filesystem::path make_key(const std::filesystem::path& folder, std::
     return folder / "answer-key.json";
 }
 
+// The program under test with these arguments (and this standard input).
+inline ProcessResult run_qtutor(const std::vector<std::string>& args, const std::string& input = {}) {
+    return run_process(QTUTOR_BINARY, args, input);
+}
+
 // `qtutor sheet` with `args` in every format (practice too where the module is built) into a
 // fresh folder of this name: the folder.
 inline std::filesystem::path sheet_in_every_format(const std::string& name, std::vector<std::string> args) {
