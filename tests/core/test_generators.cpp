@@ -137,7 +137,7 @@ TEST(Generators, SameSeedGivesIdenticalExercises) {
     for (const Difficulty d : all_difficulties) {
         const auto a = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
         const auto b = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
-        ASSERT_EQ(a.size(), 17u * 4u); // the chapter's fourteen sections and issue 16's three
+        ASSERT_EQ(a.size(), 18u * 4u); // the chapter's fourteen sections and issue 16's four
         EXPECT_EQ(keys_of(a), keys_of(b)) << difficulty_name(d);
     }
 }
@@ -441,11 +441,12 @@ TEST(ResolveSections, SlugsChapterNumbersKindsAndAll) {
     EXPECT_EQ(resolve_sections({"rodrigues", "exp"}, generator_spec()), (V{"matrix:rodrigues", "exponential"}));
     EXPECT_EQ(resolve_sections({"norm:length"}, generator_spec()), (V{"norm:length"}));
     EXPECT_EQ(resolve_sections({"sums:combine+add"}, generator_spec()), (V{"sums"}));
-    // `all` and chapter numbers leave out the optional sections, units, compose and from-matrix.
+    // `all` and chapter numbers leave out the optional sections, units, compose, from-matrix and word-problems.
     V chapter = all_slugs();
     std::erase(chapter, "units");
     std::erase(chapter, "compose");
     std::erase(chapter, "from-matrix");
+    std::erase(chapter, "word-problems");
     EXPECT_EQ(resolve_sections({"all"}, generator_spec()), chapter);
     EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).front(), "rotate");
     EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).size(), 14u);
