@@ -18,6 +18,7 @@ set(QTUTOR_TEST_CORE_SOLVER_SOURCES
   core/test_chapter_rotations.cpp
   core/test_chapter_units_compose.cpp
   core/test_chapter_from_matrix.cpp
+  core/test_chapter_axis_angle.cpp
 )
 set(QTUTOR_TEST_CORE_INPUT_SOURCES
   core/test_input_parser.cpp
@@ -77,6 +78,7 @@ set(QTUTOR_TEST_CLI_SOURCES
   cli/test_grade_command.cpp
   cli/test_units_compose_command.cpp
   cli/test_from_matrix_command.cpp
+  cli/test_axis_angle_command.cpp
   cli/test_hostile_inputs.cpp
   cli/test_input_limits.cpp
   cli/test_output_files.cpp

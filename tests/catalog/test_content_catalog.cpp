@@ -70,8 +70,8 @@ TEST(ContentCatalog, ParsesAndHasTheFourteenSectionsInOrder) {
     EXPECT_EQ(chapters, (std::vector<std::string>{"1", "2", "2", "3", "4", "5.a", "5.b", "5.c", "6", "7", "8", "9.a",
                                                   "9.b", "10"}));
     // Issue 16's, after the chapter's fourteen: `all` leaves them out.
-    EXPECT_EQ(optional, (std::vector<std::string>{"units", "compose", "from-matrix"}));
-    EXPECT_EQ(spec.sections.size(), 17U);
+    EXPECT_EQ(optional, (std::vector<std::string>{"units", "compose", "from-matrix", "axis-angle"}));
+    EXPECT_EQ(spec.sections.size(), 18U);
     EXPECT_EQ(resolve_sections({"all"}, spec), slugs);
 }
 
@@ -126,7 +126,7 @@ TEST(ContentCatalog, GeneratesFromTheRealSpec) {
     for (const auto& s : generator_spec().sections) all.push_back(s.slug);
     for (const Difficulty d : all_difficulties) {
         const auto exercises = generate_exercises(all, 3, d, generator_spec(), 42);
-        ASSERT_EQ(exercises.size(), 17u * 3u);
+        ASSERT_EQ(exercises.size(), 18u * 3u);
         for (const auto& e : exercises) {
             const Names names = names_in(prompt_template(e.problem.kind, e.prompt));
             EXPECT_EQ(names.contains("axis") || names.contains("axis1"), e.problem.axis.has_value()) << e.id;

@@ -139,8 +139,8 @@ TEST(SheetCommand, SeedsAndStudentsGetDifferentExercises) {
 
 TEST(SheetCommand, AllSectionsCoverEveryKind) {
     const fs::path out = fresh_folder("kinds");
-    // `all` and the optional sections (units, compose, from-matrix), which it leaves out.
-    ASSERT_EQ(sheet({"--out", out.string(), "--sections", "all,units,compose,from-matrix", "--count", "2", "--formats", "json"}).status, 0);
+    // `all` and the optional sections (units, compose, from-matrix, axis-angle), which it leaves out.
+    ASSERT_EQ(sheet({"--out", out.string(), "--sections", "all,units,compose,from-matrix,axis-angle", "--count", "2", "--formats", "json"}).status, 0);
     const json key = json::parse(read_file(out / "answer-key.json"));
     std::set<std::string> kinds;
     for (const auto& item : key["variants"][0]["items"]) kinds.insert(item["kind"].get<std::string>());

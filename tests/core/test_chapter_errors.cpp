@@ -145,6 +145,8 @@ TEST(ChapterPhrases, EveryPhraseKeyExists) {
     from_matrix.kind = Kind::FromMatrix;
     from_matrix.matrix = rotation_matrix(quat(frac(1, 3), frac(-2, 3), frac(2, 3), 0));
     problems.push_back(from_matrix);
+    // Normalized and negated, so that every step phrase of axis-angle is used.
+    problems.push_back(with_q(Kind::AxisAngle, {quat(-2, 0, 0, 2)}));
 
     std::set<Kind> kinds;
     for (const auto& p : problems) {

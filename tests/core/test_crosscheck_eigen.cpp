@@ -302,3 +302,30 @@ TEST(CrossCheckEigen, FromMatrix) {
             return q;
         });
 }
+
+TEST(CrossCheckEigen, AxisAngle) {
+    // Any nonzero quaternion with a vector part, unit or not, w of either sign; Eigen's
+    // AngleAxisd of the normalized Eigen::Quaterniond, its sign chosen as axis-angle
+    // chooses it: the angle in [0°, 180°] (Eigen gives [0, π] too), the axis with it.
+    cross_check(
+        Kind::AxisAngle, 41,
+        [](RandomInputs& r) {
+            Problem p;
+            do {
+                p.quaternions = {r.nonzero_quaternion()};
+            } while (p.quaternions[0].vector().is_zero());
+            return p;
+        },
+        [](const Problem& p) {
+            const Eigen::AngleAxisd a(to_eigen(p.quaternions[0]).normalized());
+            std::vector<double> out = values(Eigen::Vector3d(a.axis()));
+            double degrees = a.angle() * 180.0 / std::numbers::pi;
+            // Eigen keeps the angle in [0, π] by flipping the axis; the same convention.
+            if (degrees > 180.0) {
+                degrees = 360.0 - degrees;
+                for (double& c : out) c = -c;
+            }
+            out.push_back(degrees);
+            return out;
+        });
+}

@@ -120,6 +120,11 @@ std::string degeneracy(const Problem& p) {
             if (!needs(0, 0, true, true, false) || !p.axis2 || !p.angle2) return "wrong operands";
             if (cross(*p.axis, *p.axis2).is_zero()) return "parallel axes";
             break;
+        case Kind::AxisAngle:
+            if (!needs(1, 0, false, false, false)) return "wrong operands";
+            if (norm_squared(p.quaternions[0]).is_zero()) return "the zero quaternion";
+            if (p.quaternions[0].vector().is_zero()) return "no turn";
+            break;
         case Kind::FromMatrix:
             if (!needs(0, 0, false, false, false) || !p.matrix) return "wrong operands";
             if (!is_rotation_matrix(*p.matrix)) return "not a rotation";
@@ -137,7 +142,7 @@ TEST(Generators, SameSeedGivesIdenticalExercises) {
     for (const Difficulty d : all_difficulties) {
         const auto a = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
         const auto b = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
-        ASSERT_EQ(a.size(), 17u * 4u); // the chapter's fourteen sections and issue 16's three
+        ASSERT_EQ(a.size(), 18u * 4u); // the chapter's fourteen sections and issue 16's four
         EXPECT_EQ(keys_of(a), keys_of(b)) << difficulty_name(d);
     }
 }
@@ -441,11 +446,12 @@ TEST(ResolveSections, SlugsChapterNumbersKindsAndAll) {
     EXPECT_EQ(resolve_sections({"rodrigues", "exp"}, generator_spec()), (V{"matrix:rodrigues", "exponential"}));
     EXPECT_EQ(resolve_sections({"norm:length"}, generator_spec()), (V{"norm:length"}));
     EXPECT_EQ(resolve_sections({"sums:combine+add"}, generator_spec()), (V{"sums"}));
-    // `all` and chapter numbers leave out the optional sections, units, compose and from-matrix.
+    // `all` and chapter numbers leave out the optional sections, units, compose, from-matrix and axis-angle.
     V chapter = all_slugs();
     std::erase(chapter, "units");
     std::erase(chapter, "compose");
     std::erase(chapter, "from-matrix");
+    std::erase(chapter, "axis-angle");
     EXPECT_EQ(resolve_sections({"all"}, generator_spec()), chapter);
     EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).front(), "rotate");
     EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).size(), 14u);
@@ -454,6 +460,7 @@ TEST(ResolveSections, SlugsChapterNumbersKindsAndAll) {
     EXPECT_EQ(resolve_sections({"all", "compose"}, generator_spec()).back(), "compose");
     EXPECT_EQ(resolve_sections({"units", "compose"}, generator_spec()), (V{"units", "compose"}));
     EXPECT_EQ(resolve_sections({"10", "from-matrix"}, generator_spec()), (V{"matrix", "from-matrix"}));
+    EXPECT_EQ(resolve_sections({"6", "axis-angle"}, generator_spec()), (V{"rotation", "axis-angle"}));
 }
 
 TEST(ResolveSections, UnknownNamesListTheValidOnes) {

@@ -342,6 +342,12 @@ Problem random_problem(Kind kind, qtutor::testing::RandomInputs& rng) {
         p.angle2 = rng.angle();
         break;
     case Kind::FromMatrix: p.matrix = rotation_matrix(rotation_quaternion(rng.axis(), rng.angle())); break;
+    case Kind::AxisAngle:
+        // Any q with a vector part (none: no turn, refused), unit or not, w of either sign.
+        do {
+            p.quaternions = {rng.nonzero_quaternion()};
+        } while (p.quaternions[0].vector().is_zero());
+        break;
     case Kind::Rotate:
         if (rng.integer(0, 1) == 0) {
             p.quaternions = {rng.nonzero_quaternion()};
@@ -366,7 +372,9 @@ TEST(MistakeNamed, EveryMistakeOnGeneratedAndRandomExercises) {
                                                   // Issue 16's.
                                                   "units.commuted", "compose.order",
                                                   "compose.added_angles", "from_matrix.transposed",
-                                                  "from_matrix.not_divided", "from_matrix.root_not_halved"};
+                                                  "from_matrix.not_divided", "from_matrix.root_not_halved",
+                                                  "axis_angle.no_double", "axis_angle.not_divided",
+                                                  "axis_angle.radians", "axis_angle.over_half_turn"};
     for (const Difficulty d : all_difficulties) {
         const std::map<std::string, int> before = tally.exact;
         for (std::uint64_t seed = 0; seed < 4; ++seed) {

@@ -89,6 +89,9 @@ std::vector<Problem> random_problems(RandomInputs& random) {
         {Kind::Units, {}, {}, {}, {}, {}, random.signed_units(8), {}, {}, {}},
         {Kind::Compose, {}, {}, axis, angle, {}, {}, random.axis(), random.angle(), {}},
         {Kind::FromMatrix, {}, {}, {}, {}, {}, {}, {}, {}, rotation_matrix(rotation_quaternion(axis, angle))},
+        // q1 with a vector part (a real q1 turns by nothing: refused), normalized and sign-chosen.
+        {Kind::AxisAngle, {q1.vector().is_zero() ? q1 + Quaternion{Number(0), Number(1), Number(0), Number(0)} : q1},
+         {}, {}, {}, {}, {}, {}, {}, {}},
     };
 }
 
@@ -125,6 +128,9 @@ TEST(SolveAnswer, RefusesWhatSolveRefuses) {
         {Kind::Compose, {}, {}, none, right, {}, {}, x, right, {}},
         {Kind::Compose, {}, {}, x, right, {}, {}, {}, {}, {}},
         {Kind::FromMatrix, {}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::AxisAngle, {zero}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::AxisAngle, {one}, {}, {}, {}, {}, {}, {}, {}, {}},
+        {Kind::AxisAngle, {Quaternion{Number(-3), Number(0), Number(0), Number(0)}}, {}, {}, {}, {}, {}, {}, {}, {}},
         {Kind::FromMatrix, {}, {}, {}, {}, {}, {}, {}, {}, Matrix3{{{{Number(1), Number(0), Number(0)}, {Number(0), Number(1), Number(0)}, {Number(0), Number(0), Number(-1)}}}}},
     };
     for (const Problem& p : impossible) {

@@ -46,6 +46,7 @@ std::string written(AnswerShape shape, const std::vector<std::string>& v) {
     case AnswerShape::Matrix:
         return fmt::format("[[{}, {}, {}], [{}, {}, {}], [{}, {}, {}]]", v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
     case AnswerShape::Parts: return fmt::format("{}, ({}, {}, {})", v[0], v[1], v[2], v[3]);
+    case AnswerShape::AxisAngle: return fmt::format("({}, {}, {}), {}", v[0], v[1], v[2], v[3]);
     }
     return {};
 }
@@ -188,6 +189,8 @@ std::string with_decimal_commas(AnswerShape shape, const std::vector<double>& va
     case AnswerShape::Matrix:
         return fmt::format("[{} {} {}; {} {} {}; {} {} {}]", v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
     case AnswerShape::Parts: return fmt::format("[{}; ({}; {}; {})]", v[0], v[1], v[2], v[3]);
+    // The axis with decimal commas; "and" parts it from the angle, written with its point.
+    case AnswerShape::AxisAngle: return fmt::format("({}; {}; {}) and {:.{}f}", v[0], v[1], v[2], values[3], places);
     case AnswerShape::Scalar:
     case AnswerShape::Angle: break;
     }

@@ -95,6 +95,7 @@ std::string answer_text(AnswerShape shape, const std::vector<double>& v) {
     case AnswerShape::Quaternion: return fmt::format("[{}, {}, {}, {}]", t[0], t[1], t[2], t[3]);
     case AnswerShape::Vector: return fmt::format("({}, {}, {})", t[0], t[1], t[2]);
     case AnswerShape::Parts: return fmt::format("{}, ({}, {}, {})", t[0], t[1], t[2], t[3]);
+    case AnswerShape::AxisAngle: return fmt::format("({}, {}, {}), {}", t[0], t[1], t[2], t[3]);
     case AnswerShape::Matrix:
         return fmt::format("[[{}, {}, {}], [{}, {}, {}], [{}, {}, {}]]", t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7],
                            t[8]);

@@ -125,6 +125,13 @@ std::vector<Problem> problems() {
         p.matrix = m;
         list.push_back(p);
     }
+    // axis-angle: unit with w > 0, not unit with w < 0 (normalized and negated), a half turn.
+    for (const Quaternion& q : {quat(frac(1, 2), frac(1, 2), frac(1, 2), frac(1, 2)), quat(-2, 0, 0, 2),
+                                quat(0, frac(1, 3), frac(2, 3), frac(2, 3))}) {
+        p = make(Kind::AxisAngle);
+        p.quaternions = {q};
+        list.push_back(p);
+    }
     return list;
 }
 

@@ -28,8 +28,8 @@ for level in easy medium hard; do
   "$qtutor" sheet -q --students "$roster" --count 2 --seed 7 --difficulty "$level" \
     --formats md,tex,json,html,moodle --out "$work/roster-$level"
   "$qtutor" sheet -q --count 1 --seed 11 --difficulty "$level" --formats json --rationalize --out "$work/one-$level"
-  # The optional sections (units, compose, from-matrix), which `all` leaves out.
-  "$qtutor" sheet -q --count 3 --seed 16 --difficulty "$level" --sections units,compose,from-matrix --formats json,moodle \
+  # The optional sections (units, compose, from-matrix, axis-angle), which `all` leaves out.
+  "$qtutor" sheet -q --count 3 --seed 16 --difficulty "$level" --sections units,compose,from-matrix,axis-angle --formats json,moodle \
     --out "$work/optional-$level"
   keys+=("$work/roster-$level/answer-key.json" "$work/one-$level/answer-key.json" "$work/optional-$level/answer-key.json")
 done

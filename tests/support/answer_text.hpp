@@ -76,7 +76,8 @@ inline std::string joined(const std::vector<Number>& values, std::size_t from, s
 }
 
 // The answer of a shape as text: [w, x, y, z] or (w) + (x)i + (y)j + (z)k, (x, y, z),
-// [[a, b, c], [d, e, f], [g, h, i]], "a, (x, y, z)", a number, an angle with °.
+// [[a, b, c], [d, e, f], [g, h, i]], "a, (x, y, z)", a number, an angle with °,
+// "(x, y, z), θ°" (axis-angle).
 inline std::string answer_text(AnswerShape shape, const std::vector<Number>& values, int figures = 0,
                                QuaternionStyle style = QuaternionStyle::Brackets) {
     switch (shape) {
@@ -93,6 +94,7 @@ inline std::string answer_text(AnswerShape shape, const std::vector<Number>& val
         return "[[" + joined(values, 0, 3, figures) + "], [" + joined(values, 3, 6, figures) + "], [" +
                joined(values, 6, 9, figures) + "]]";
     case AnswerShape::Parts: return number_text(values.at(0), figures) + ", (" + joined(values, 1, 4, figures) + ")";
+    case AnswerShape::AxisAngle: return "(" + joined(values, 0, 3, figures) + "), " + number_text(values.at(3), figures) + "\u00B0";
     }
     return {};
 }

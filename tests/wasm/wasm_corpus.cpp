@@ -37,6 +37,7 @@ std::string written(AnswerShape shape, const std::vector<double>& v, int digits)
     case AnswerShape::Quaternion: return fmt::format("[{}, {}, {}, {}]", n(0), n(1), n(2), n(3));
     case AnswerShape::Vector: return fmt::format("({}, {}, {})", n(0), n(1), n(2));
     case AnswerShape::Parts: return fmt::format("{}, ({}, {}, {})", n(0), n(1), n(2), n(3));
+    case AnswerShape::AxisAngle: return fmt::format("({}, {}, {}), {}°", n(0), n(1), n(2), n(3));
     case AnswerShape::Matrix:
         return fmt::format("[[{}, {}, {}], [{}, {}, {}], [{}, {}, {}]]", n(0), n(1), n(2), n(3), n(4), n(5), n(6), n(7),
                            n(8));

@@ -187,7 +187,7 @@ AngleRange parse_angles(const Json& object, const std::string& path, bool halved
 DifficultyRange parse_difficulty(const Json& object, const std::string& path) {
     check_keys(object, path,
                {"description", "components", "scalar_max", "perfect_square_norm", "axes", "angles", "rodrigues_angles",
-                "unit_quaternions", "angle_inputs", "caps", "units", "compose"});
+                "unit_quaternions", "angle_inputs", "caps", "units", "compose", "axis_angle"});
     DifficultyRange range;
     range.description = text_at(object, "description", path);
     range.components = parse_components(object.at("components"), path + ".components");
@@ -244,6 +244,15 @@ DifficultyRange parse_difficulty(const Json& object, const std::string& path) {
     const std::string compose_path = path + ".compose";
     check_keys(compose, compose_path, {"coordinate_axes"});
     range.compose.coordinate_axes = flag_at(compose, "coordinate_axes", compose_path);
+
+    // Optional: without it, axis-angle draws unit quaternions with w ≥ 0 only.
+    if (object.contains("axis_angle")) {
+        const Json& axis_angle = object.at("axis_angle");
+        const std::string apath = path + ".axis_angle";
+        check_keys(axis_angle, apath, {"negated_percent", "scaled_percent"});
+        range.axis_angle.negated_percent = percent_at(axis_angle, "negated_percent", apath);
+        range.axis_angle.scaled_percent = percent_at(axis_angle, "scaled_percent", apath);
+    }
     return range;
 }
 

@@ -49,6 +49,7 @@ set(QTUTOR_CORE_SOLVE_SOURCES
   solve/compose.cpp
   solve/units.cpp
   solve/from_matrix.cpp
+  solve/axis_angle.cpp
 )
 
 set(QTUTOR_CORE_INPUT_SOURCES

@@ -17,7 +17,7 @@ namespace qtutor {
 
 namespace {
 
-constexpr std::array<std::string_view, 7> notes{{
+constexpr std::array<std::string_view, 9> notes{{
     "negated_rotation",
     "negated_rotation_refused",
     "given_in_radians",
@@ -25,6 +25,8 @@ constexpr std::array<std::string_view, 7> notes{{
     "too_few_significant_figures",
     "zeros_only",
     "mistake_no_credit",
+    "axis_not_unit",
+    "negated_axis_half_turn",
 }};
 
 
@@ -37,6 +39,7 @@ std::string component_name(AnswerShape shape, std::size_t i) {
     case AnswerShape::Vector: return std::string(wxyz.at(i + 1));
     case AnswerShape::Matrix: return "R[" + std::to_string(i / 3 + 1) + "][" + std::to_string(i % 3 + 1) + "]";
     case AnswerShape::Parts: return i == 0 ? "real part" : "vector part " + std::string(wxyz.at(i));
+    case AnswerShape::AxisAngle: return i == 3 ? "angle" : "axis " + std::string(wxyz.at(i + 1));
     }
     return "value";
 }
@@ -154,16 +157,41 @@ Comparison compare(const StudentAnswer& s, std::size_t i, const Number& value, c
     return {false, within_half_unit(value, target, -digits->decimal_places, s.radians)};
 }
 
-// Each value of the answer (negated first if asked) against the targets, an answer of `shape`.
+// Each value of the answer (negated first if asked: for axis-angle, the axis only)
+// against the targets, an answer of `shape`. An axis-angle answer is a vector and an
+// angle, each with its own tolerance.
 std::vector<Comparison> compare_all(const StudentAnswer& s, AnswerShape shape, const std::vector<Number>& targets,
                                     const CheckPolicy& policy, bool negate, Target target = Target::Answer) {
-    const Tolerance t = tolerance_of(shape, targets, policy, target);
+    const bool axis_angle = shape == AnswerShape::AxisAngle && targets.size() == 4;
+    const std::span<const Number> all(targets);
+    const Tolerance t = axis_angle ? tolerance_of(AnswerShape::Vector, all.first(3), policy, target)
+                                   : tolerance_of(shape, targets, policy, target);
+    const Tolerance angle_t = axis_angle ? tolerance_of(AnswerShape::Angle, all.last(1), policy, target) : t;
     std::vector<Comparison> result;
     for (std::size_t i = 0; i < s.values.size() && i < targets.size(); ++i) {
-        result.push_back(compare(s, i, negate ? -s.values[i].value : s.values[i].value, targets[i], t, policy));
+        const bool is_angle = axis_angle && i == 3;
+        const bool negated = negate && !is_angle;
+        result.push_back(compare(s, i, negated ? -s.values[i].value : s.values[i].value, targets[i],
+                                 is_angle ? angle_t : t, policy));
     }
     result.resize(s.values.size());
     return result;
+}
+
+// An axis-angle answer whose axis is a positive multiple, not of length 1, of the right
+// unit axis (within the tolerance, once divided by its length): (1, 2, 2) for (1/3, 2/3, 2/3).
+bool axis_is_a_multiple(const StudentAnswer& s, const std::vector<Number>& targets, const CheckPolicy& policy) {
+    if (s.values.size() != 4 || targets.size() != 4) return false;
+    double square = 0;
+    for (std::size_t i = 0; i < 3; ++i) square += s.values[i].value.to_double() * s.values[i].value.to_double();
+    const double len = std::sqrt(square);
+    if (!(len > 0) || std::fabs(len - 1) < 1e-9) return false;
+    StudentAnswer unit = s;
+    for (std::size_t i = 0; i < 3; ++i) {
+        unit.values[i] = {Number::approximate(s.values[i].value.to_double() / len), std::nullopt};
+    }
+    const std::vector<Comparison> c = compare_all(unit, AnswerShape::AxisAngle, targets, policy, false);
+    return c[0].equal && c[1].equal && c[2].equal;
 }
 
 bool all_equal(const std::vector<Comparison>& c, std::size_t expected_size) {
@@ -273,6 +301,17 @@ CheckResult check_answer_with(const Problem& problem, const Answer& expected, st
         result.components = components_of(shape, direct);
         return result;
     }
+    // θ = 180°: the turn about −v̂ is the same, and either axis is right.
+    if (shape == AnswerShape::AxisAngle && expected.values[3] == Number(180)) {
+        const std::vector<Comparison> flipped = compare_all(s, shape, expected.values, policy, true);
+        if (all_equal(flipped, expected.values.size())) {
+            result.verdict = Verdict::Correct;
+            result.score = 1.0;
+            result.components = components_of(shape, flipped);
+            add_note(result, "negated_axis_half_turn");
+            return result;
+        }
+    }
     const std::vector<Comparison> negated =
         shape == AnswerShape::Quaternion ? compare_all(s, shape, expected.values, policy, true) : std::vector<Comparison>{};
     if (all_equal(negated, expected.values.size())) {
@@ -310,6 +349,11 @@ CheckResult check_answer_with(const Problem& problem, const Answer& expected, st
     } else if (any_equal && !nonzero_right) {
         std::fill(credit.begin(), credit.end(), false);
         add_note(result, "zeros_only");
+    }
+    // The chapter asks for v̂: an axis of the right direction but not of length 1 is
+    // named, and only the angle earns credit.
+    if (shape == AnswerShape::AxisAngle && !result.mistake && axis_is_a_multiple(s, expected.values, policy)) {
+        add_note(result, "axis_not_unit");
     }
     bool any_right = false;
     for (std::size_t i = 0; i < direct.size(); ++i) {

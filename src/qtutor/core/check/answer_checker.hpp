@@ -56,7 +56,7 @@ enum class Verdict { Correct, PartiallyCorrect, Incorrect, Invalid };
 // One component of the answer, whether it is right, and whether it earns its share
 // of the score. Names: "value" (scalar), "angle", "w" "x" "y" "z" (quaternion), "x"
 // "y" "z" (vector), "R[1][1]" .. "R[3][3]" (matrix, row then column), "real part"
-// "vector part x" .. "vector part z".
+// "vector part x" .. "vector part z", "axis x" .. "axis z" "angle" (axis-angle).
 struct ComponentResult {
     std::string name;
     bool correct = false;
@@ -70,14 +70,16 @@ struct ComponentResult {
 struct CheckResult {
     Verdict verdict = Verdict::Invalid;
     // The weight of the right components, 0..1: each component alike, except parts,
-    // where the real part is 1/2 and each vector component 1/6; 1.0 when Correct.
+    // where the real part is 1/2 and each vector component 1/6 (axis-angle: the angle 1/2,
+    // each axis component 1/6); 1.0 when Correct.
     double score = 0;
     std::vector<ComponentResult> components; // in the order of the answer's values
     // The key of the common mistake (content/mistakes.json) the answer is, if any.
     std::optional<std::string> mistake;
     // Note keys (content/mistakes.json): "negated_rotation", "negated_rotation_refused",
     // "given_in_radians", "vector_as_pure_quaternion", "too_few_significant_figures", "zeros_only",
-    // "mistake_no_credit".
+    // "mistake_no_credit", "axis_not_unit" (an axis-angle answer's axis the right way but
+    // not of length 1: only the angle credited), "negated_axis_half_turn" (−v̂ at 180°, right).
     std::vector<std::string> notes;
     // How the answer was read (its shape may be a mistake's: a quaternion for a dot
     // product); empty for Invalid.

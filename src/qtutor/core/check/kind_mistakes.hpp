@@ -51,6 +51,7 @@ void add_mistakes(Collector& c, const Problem& p);
 void units_mistakes(Collector& c, const Problem& p);
 void compose_mistakes(Collector& c, const Problem& p);
 void from_matrix_mistakes(Collector& c, const Problem& p);
+void axis_angle_mistakes(Collector& c, const Problem& p);
 void combine_mistakes(Collector& c, const Problem& p);
 void product_mistakes(Collector& c, const Problem& p);
 // The mistakes of writing the rotation quaternion of an axis and an angle: rotation and exp.

@@ -78,6 +78,10 @@ constexpr auto keys = std::to_array<std::string_view>({
     "from_matrix.transposed",
     "from_matrix.not_divided",
     "from_matrix.root_not_halved",
+    "axis_angle.no_double",
+    "axis_angle.not_divided",
+    "axis_angle.radians",
+    "axis_angle.over_half_turn",
 });
 
 using solvers::values_of;
@@ -400,6 +404,26 @@ void from_matrix_mistakes(Collector& c, const Problem& p) {
         for (std::size_t n = 0; n < 4; ++n) v[n] = n == static_cast<std::size_t>(branch) ? v[n] * Number(2) : v[n] / Number(2);
         return values_of(with_positive_sign({v[0], v[1], v[2], v[3]}));
     });
+}
+
+void axis_angle_mistakes(Collector& c, const Problem& p) {
+    const AxisAndAngle right = axis_and_angle(p.quaternions.at(0));
+    const auto with_angle = [](const Vec3& axis, const Number& degrees) {
+        std::vector<Number> values = values_of(axis);
+        values.push_back(degrees);
+        return values;
+    };
+    // acos(w) is θ/2.
+    c.add("axis_angle.no_double", [&] { return with_angle(right.axis, right.angle.half().degrees); });
+    // v⃗ = v̂ sin(θ/2) given as the axis (of the unit q with w ≥ 0).
+    c.add("axis_angle.not_divided", [&] { return with_angle(sin_of(right.angle.half()) * right.axis, right.angle.degrees); });
+    c.add("axis_angle.radians", [&] {
+        return with_angle(right.axis, Number::approximate(right.angle.degrees.to_double() * std::numbers::pi / 180.0));
+    });
+    // The sign of q not chosen: −v̂ and 360° − θ, the same rotation beyond 180° (at 180°
+    // it is −v̂ with 180°, which is right).
+    if (right.angle.degrees == Number(180)) return;
+    c.add("axis_angle.over_half_turn", [&] { return with_angle(-right.axis, Number(360) - right.angle.degrees); });
 }
 
 } // namespace qtutor::mistakes

@@ -167,6 +167,15 @@ struct ComposeRange {
     friend bool operator==(const ComposeRange&, const ComposeRange&) = default;
 };
 
+// The quaternions of kind axis-angle: rotation(axis, angle) negated with negated_percent %
+// chance (w < 0: the sign step), and times 2 or 3 with scaled_percent % (not unit: normalize first).
+struct AxisAngleRange {
+    int negated_percent = 0;
+    int scaled_percent = 0;
+
+    friend bool operator==(const AxisAngleRange&, const AxisAngleRange&) = default;
+};
+
 // Everything the generators draw from at one difficulty.
 struct DifficultyRange {
     std::string description{}; // one line for a sheet's header or --help
@@ -181,6 +190,7 @@ struct DifficultyRange {
     LevelCaps caps;
     UnitsRange units;
     ComposeRange compose;
+    AxisAngleRange axis_angle;
 
     friend bool operator==(const DifficultyRange&, const DifficultyRange&) = default;
 };

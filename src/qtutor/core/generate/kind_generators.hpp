@@ -37,5 +37,7 @@ std::optional<Problem> units_candidate(Kind kind, OperandForm form, DrawContext&
 std::optional<Problem> compose_candidate(Kind kind, OperandForm form, DrawContext& draw);
 // The matrix of a rotation q drawn with w ≥ 0, as matrix draws it.
 std::optional<Problem> from_matrix_candidate(Kind kind, OperandForm form, DrawContext& draw);
+// q = rotation(axis, angle) from the level's ranges, perhaps negated or a multiple (axis_angle range).
+std::optional<Problem> axis_angle_candidate(Kind kind, OperandForm form, DrawContext& draw);
 
 } // namespace qtutor::generators

@@ -93,6 +93,21 @@ std::optional<Problem> from_matrix_candidate(Kind kind, OperandForm, DrawContext
     return p;
 }
 
+std::optional<Problem> axis_angle_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    const Vec3 axis = draw.axis();
+    const Angle angle = draw.angle(draw.range().angles, true);
+    Quaternion q = rotation_quaternion(axis, angle);
+    const AxisAngleRange& range = draw.range().axis_angle;
+    // −q turns alike; its w < 0 asks for the sign step (none for w = 0, a half turn).
+    if (draw.rng().chance(range.negated_percent)) q = -q;
+    // k·q with N(q) = k² asks for the normalization first.
+    if (draw.rng().chance(range.scaled_percent)) q = Number(draw.rng().uniform(2, 3)) * q;
+    Problem p;
+    p.kind = kind;
+    p.quaternions = {q};
+    return p;
+}
+
 std::optional<Problem> matrix_candidate(Kind kind, OperandForm, DrawContext& draw) {
     Problem p;
     p.kind = kind;

@@ -171,6 +171,7 @@ public:
     ReadAnswer run() {
         try {
             if (m_expected == AnswerShape::Parts) return read_parts();
+            if (m_expected == AnswerShape::AxisAngle) return read_axis_angle();
             return read_single();
         } catch (const Refusal& r) {
             return InvalidAnswer{r.message, r.position};
@@ -237,7 +238,9 @@ private:
         case AnswerShape::Quaternion: quaternion(answer, written.item, p.offset); break;
         case AnswerShape::Vector: vector(answer, written.item, p.offset); break;
         case AnswerShape::Matrix: matrix(answer, written.item, p.offset); break;
-        case AnswerShape::Parts: break; // read_parts
+        case AnswerShape::Parts:     // read_parts
+        case AnswerShape::AxisAngle: // read_axis_angle
+            break;
         }
         return answer;
     }
@@ -443,6 +446,72 @@ private:
         return answer;
     }
 
+    // ---- axis-angle: a unit axis and an angle ----
+
+    // The piece without a leading word such as "axis" or "angle" (any case), and then
+    // without a label (v̂ = ..., θ: ...).
+    static Piece without_word(const Piece& p, std::string_view word) {
+        Piece rest = p;
+        if (rest.text.size() >= word.size()) {
+            bool same = true;
+            for (std::size_t i = 0; i < word.size(); ++i) {
+                same = same && std::tolower(static_cast<unsigned char>(rest.text[i])) == word[i];
+            }
+            if (same && (rest.text.size() == word.size() || !is_letter(rest.text[word.size()]))) rest = sub(rest, word.size());
+        }
+        return strip_label(rest);
+    }
+
+    // (x, y, z), or (x, y, z)/d: the axis as a vector over a common divisor.
+    void axis(StudentAnswer& answer, const Piece& p) const {
+        const auto slashes = top_level(p.text, [](std::string_view t, std::size_t at) -> std::size_t { return t[at] == '/' ? 1 : 0; });
+        std::size_t bracket_length = 0;
+        const bool over = slashes.size() == 1 && !p.text.empty() && bracket_at(p.text, 0, bracket_length) > 0;
+        const Piece vec = over ? sub(p, 0, slashes.front().first) : p;
+        const WrittenAnswer written = parse(vec);
+        if (written.unit != WrittenAngleUnit::None) {
+            refuse("expected the axis, a vector such as (1, 2, 2)/3; an angle unit does not belong here",
+                   vec.offset + written.unit_position);
+        }
+        StudentAnswer read;
+        vector(read, written.item, vec.offset);
+        if (!over) {
+            answer.values = std::move(read.values);
+            return;
+        }
+        const Piece divisor = sub(p, slashes.front().first + 1);
+        if (divisor.text.empty()) refuse("expected a number after '/'", divisor.offset);
+        const WrittenAnswer d = parse(divisor);
+        const AnswerValue by = number_of(d.item, divisor.offset, false);
+        if (by.value.is_zero()) refuse("the axis is divided by zero", divisor.offset);
+        for (const AnswerValue& v : read.values) answer.values.push_back({v.value / by.value, std::nullopt});
+    }
+
+    ReadAnswer read_axis_angle() {
+        const Piece whole = trim(Piece{0, m_text});
+        require_text(whole, shape_description(AnswerShape::AxisAngle));
+        const auto separators = top_level(whole.text, separator_at);
+        if (separators.empty()) refuse(expected_text() + ": separate the axis and the angle with a comma", whole.offset + whole.text.size());
+        if (separators.size() > 1) {
+            refuse(expected_text() + ": put the axis components in brackets", whole.offset + separators[1].first);
+        }
+        const auto [at, length] = separators.front();
+        const Piece axis_piece = without_word(sub(whole, 0, at), "axis");
+        const Piece angle_piece = without_word(sub(whole, at + length), "angle");
+        if (axis_piece.text.empty()) refuse("expected the axis, a vector such as (1, 2, 2)/3, before the comma", axis_piece.offset);
+        if (angle_piece.text.empty()) refuse("expected the angle, such as 90°, after the comma", angle_piece.offset);
+        StudentAnswer answer;
+        answer.shape = AnswerShape::AxisAngle;
+        axis(answer, axis_piece);
+        const WrittenAnswer angle_written = parse(angle_piece);
+        if (angle_written.item.is_list || angle_written.item.has_unit) {
+            refuse("expected the angle, such as 90°; this reads as " + reads_as(angle_written.item),
+                   angle_piece.offset + angle_written.item.begin);
+        }
+        angle(answer, angle_written, angle_piece.offset);
+        return answer;
+    }
+
     std::string_view m_text;
     AnswerShape m_expected;
 };
@@ -464,6 +533,7 @@ std::string shape_description(AnswerShape shape) {
     case AnswerShape::Vector: return "a vector such as (1, 2, 3)";
     case AnswerShape::Matrix: return "a matrix such as [[1, 0, 0], [0, 1, 0], [0, 0, 1]]";
     case AnswerShape::Parts: return "the real part and the vector part, such as 5, (3, 1, 7)";
+    case AnswerShape::AxisAngle: return "the axis and the angle, such as (1, 2, 2)/3, 90\u00B0";
     }
     return "an answer";
 }

@@ -61,6 +61,9 @@ using ReadAnswer = std::variant<StudentAnswer, InvalidAnswer>;
 //   Parts:      5, (3, 1, 7) | a = 5, v = (3, 1, 7) | 5 and (3, 1, 7) | [5, (3, 1, 7)] |
 //               real part: 5, vector part: (3, 1, 7)
 //               (';' separates too; the vector part may be 3i + j + 7k)
+//   AxisAngle:  (1, 2, 2)/3, 90° | axis (1/3, 2/3, 2/3), angle 90 | v̂ = (...), θ = 90° |
+//               (...) and 1.57 rad: the axis (a vector, perhaps over one divisor), then
+//               a separator (',' ';' "and"), then the angle as below
 //   Angle:      65.9, 65.9°, 65.9 deg, 65.9 degrees (degrees), 1.15 rad, π/2 (radians)
 //   Scalar:     a number
 // Numbers are those of parse_number, plus π (an approximate number outside angles) and

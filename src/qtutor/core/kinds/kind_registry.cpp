@@ -38,6 +38,7 @@ constexpr std::array<KindBehaviour, kind_count> behaviours{{
     {Kind::Units, units_solution, units_answer, units_mistakes, units_candidate},
     {Kind::Compose, compose_solution, compose_answer, compose_mistakes, compose_candidate},
     {Kind::FromMatrix, from_matrix_solution, from_matrix_answer, from_matrix_mistakes, from_matrix_candidate},
+    {Kind::AxisAngle, axis_angle_solution, axis_angle_answer, axis_angle_mistakes, axis_angle_candidate},
 }};
 
 // Row i is Kind i, and no row lacks a function.

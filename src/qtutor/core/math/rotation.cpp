@@ -64,6 +64,20 @@ Number exact_or_approximate_sqrt(const Number& x) {
     return x.sqrt();
 }
 
+AxisAndAngle axis_and_angle(const Quaternion& q) {
+    const Number n = norm_squared(q);
+    if (n.is_zero()) throw MathError("the zero quaternion is not a rotation");
+    Quaternion unit = n == Number(1) ? q : normalized(q);
+    if (unit.w.sign() < 0) unit = -unit;
+    const Number half_sin = exact_or_approximate_sqrt(Number(1) - unit.w * unit.w);
+    if (half_sin.is_zero() || unit.vector().is_zero() || (!half_sin.is_exact() && half_sin.to_double() < 1e-12)) {
+        throw MathError("q = [1, 0, 0, 0] turns by θ = 0: every axis is as good, so there is no axis to find");
+    }
+    // ½θ = acos(w): exact for the cosines of multiples of 15°.
+    const Angle half = acos_of(unit.w);
+    return {(Number(1) / half_sin) * unit.vector(), Angle::from_degrees(Number(2) * half.degrees)};
+}
+
 Quaternion shepperd_quaternion(const Matrix3& r, int branch) {
     const Number one(1);
     const auto e = [&](int row, int col) { return r.at(row - 1, col - 1); };

@@ -32,6 +32,17 @@ Quaternion with_positive_sign(const Quaternion& q);
 // The quaternion of a rotation matrix with w ≥ 0 (shepperd_quaternion with_positive_sign);
 // rotation_matrix of it is r. Meant for rotation matrices.
 Quaternion quaternion_of_matrix(const Matrix3& r);
+// The axis and angle of the rotation q performs (kind axis-angle, section 6 backwards):
+// q normalized when N(q) ≠ 1, −q taken when w < 0, then θ = 2·acos(w) in [0°, 180°],
+// exact where acos is known (trig.hpp), and v̂ = v⃗/sin(θ/2) with sin(θ/2) = √(1 − w²).
+// Throws MathError for the zero quaternion and for θ = 0 (q = ±[1, 0, 0, 0]: no turn,
+// so no axis).
+struct AxisAndAngle {
+    Vec3 axis;
+    Angle angle;
+};
+AxisAndAngle axis_and_angle(const Quaternion& q);
+
 // √x exactly where Exact can write it (a rational, or a nested root that denests), else approximate.
 Number exact_or_approximate_sqrt(const Number& x);
 

@@ -55,6 +55,9 @@ constexpr std::array<KindInfo, kind_count> kinds{{
     {Kind::FromMatrix, "from-matrix", "10", "M", "[[0,-1,0],[1,0,0],[0,0,1]]",
      "quaternion of a rotation matrix by the trace method, w ≥ 0",
      AnswerShape::Quaternion, NegatedAnswer::SameRotation, Picture::None, ""},
+    {Kind::AxisAngle, "axis-angle", "6", "Q", "[1/2,1/2,1/2,1/2]",
+     "axis and angle of the rotation q performs: θ = 2·acos(w), v̂ = v⃗/sin(θ/2)",
+     AnswerShape::AxisAngle, NegatedAnswer::Different, Picture::None, "the zero quaternion is not a rotation"},
 }};
 
 constexpr bool in_kind_order() {

@@ -33,11 +33,12 @@ enum class Kind {
     Units,      // 1: a product of the units 1, i, j, k and their negatives
     Compose,    // 6/5.c: two rotations in turn, q = q₂q₁
     FromMatrix, // 10 backwards: the quaternion of a rotation matrix (trace method)
+    AxisAngle,  // 6 backwards: the axis and angle of the rotation a quaternion performs
 };
 
-// How many kinds there are (update it when a kind is added after FromMatrix); every
+// How many kinds there are (update it when a kind is added after AxisAngle); every
 // per-kind table has this many rows, in Kind order.
-inline constexpr std::size_t kind_count = static_cast<std::size_t>(Kind::FromMatrix) + 1;
+inline constexpr std::size_t kind_count = static_cast<std::size_t>(Kind::AxisAngle) + 1;
 
 // The operands a kind reads, in order, as typed after `qtutor solve KIND`.
 // Units: a product of signed units written "i j k", "-j i". Matrix: a 3×3 matrix by rows.

@@ -13,7 +13,7 @@
 namespace qtutor {
 
 // One problem of a kind, with its operands. Which fields a kind uses:
-//   parts, norm, length, normalize, conjugate, inverse, matrix: quaternions = {q}
+//   parts, norm, length, normalize, conjugate, inverse, matrix, axis-angle: quaternions = {q}
 //   dot, add, product, angle:                                   quaternions = {q₁, q₂}
 //   combine:            scalars = {a, b}, quaternions = {q₁, q₂}
 //   from-parts:         scalars = {real}, vector = v

@@ -7,6 +7,7 @@
 #include "qtutor/core/math/trig.hpp"
 #include "qtutor/core/solve/angle_between.hpp"
 #include "qtutor/core/solve/answer.hpp"
+#include "qtutor/core/solve/axis_angle.hpp"
 #include "qtutor/core/solve/compose.hpp"
 #include "qtutor/core/solve/conjugate.hpp"
 #include "qtutor/core/solve/dot.hpp"
@@ -140,6 +141,17 @@ Solution from_matrix_solution(const Problem& p) { return solve_from_matrix(*p.ma
 Answer from_matrix_answer(const Problem& p) {
     require_rotation_matrix(*p.matrix);
     return answer_of(p, values_of(quaternion_of_matrix(*p.matrix)));
+}
+
+Solution axis_angle_solution(const Problem& p) { return solve_axis_angle(p.quaternions[0]); }
+Answer axis_angle_answer(const Problem& p) {
+    refuse_zero_quaternion(p.quaternions[0], Kind::AxisAngle);
+    const AxisAndAngle result = axis_and_angle(p.quaternions[0]);
+    std::vector<Number> values = values_of(result.axis);
+    Forms forms = guessed_forms(values);
+    values.push_back(result.angle.degrees);
+    forms.push_back(NumberForm::Textbook);
+    return answer_of(p, std::move(values), std::move(forms));
 }
 
 } // namespace qtutor::solvers

@@ -55,4 +55,8 @@ Solution from_matrix_solution(const Problem& p);
 // The quaternion of the matrix with w ≥ 0 (Shepperd's trace method).
 Answer from_matrix_answer(const Problem& p);
 
+Solution axis_angle_solution(const Problem& p);
+// v̂ and θ in [0°, 180°] of the rotation q performs (q normalized, −q when w < 0).
+Answer axis_angle_answer(const Problem& p);
+
 } // namespace qtutor::solvers

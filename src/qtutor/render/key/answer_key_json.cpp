@@ -51,7 +51,7 @@ json check(const Solution& solution, const CheckPolicy& rules) {
     const CheckPolicy policy = answer_key_policy(solution, rules);
     const AnswerShape shape = solution.answer.shape;
     json tolerance{{"significant_figures", policy.significant_figures}};
-    if (shape == AnswerShape::Angle) tolerance["degrees"] = policy.angle_degrees;
+    if (shape == AnswerShape::Angle || shape == AnswerShape::AxisAngle) tolerance["degrees"] = policy.angle_degrees;
     if (policy.absolute_tolerance > 0) tolerance["absolute"] = policy.absolute_tolerance;
     tolerance["rule"] = tolerance_rule(shape, policy);
     return {{"shape", answer_shape_name(solution.answer.shape)},

@@ -25,11 +25,12 @@ std::optional<double> optional_tolerance(const ItemFields& f, const json& tolera
 
 } // namespace
 
-std::string shape_list() { return "scalar, angle, quaternion, vector, matrix, parts"; }
+std::string shape_list() { return "scalar, angle, quaternion, vector, matrix, parts, axis-angle"; }
 
 std::optional<AnswerShape> shape_from_name(std::string_view name) {
     for (const AnswerShape shape : {AnswerShape::Scalar, AnswerShape::Angle, AnswerShape::Quaternion,
-                                    AnswerShape::Vector, AnswerShape::Matrix, AnswerShape::Parts}) {
+                                    AnswerShape::Vector, AnswerShape::Matrix, AnswerShape::Parts,
+                                    AnswerShape::AxisAngle}) {
         if (name == answer_shape_name(shape)) return shape;
     }
     return std::nullopt;

@@ -144,6 +144,11 @@ public:
             out.emplace_back(path + ".real", &member(v, path, "real"));
             tuple(member(v, path, "vector"), path + ".vector", 3);
             break;
+        case AnswerShape::AxisAngle:
+            if (!v.is_object()) fail(path, "expected an object with axis and angle");
+            tuple(member(v, path, "axis"), path + ".axis", 3);
+            out.emplace_back(path + ".angle", &member(v, path, "angle"));
+            break;
         }
         return out;
     }

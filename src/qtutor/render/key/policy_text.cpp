@@ -36,6 +36,11 @@ std::string tolerance_rule(AnswerShape shape, const CheckPolicy& policy) {
                            "component",
                            ordinal(policy.significant_figures));
         break;
+    case AnswerShape::AxisAngle:
+        rule = fmt::format("the unit axis exact, or decimals each within half a unit of the {} significant figure of "
+                           "its largest component; the angle in degrees, within {}° (at 180° either axis sign)",
+                           ordinal(policy.significant_figures), policy.angle_degrees);
+        break;
     }
     if (policy.absolute_tolerance > 0) rule += fmt::format(", or within {}", policy.absolute_tolerance);
     return rule;

@@ -17,6 +17,7 @@ const char* answer_shape_name(AnswerShape shape) {
     case AnswerShape::Vector: return "vector";
     case AnswerShape::Matrix: return "matrix";
     case AnswerShape::Parts: return "parts";
+    case AnswerShape::AxisAngle: return "axis-angle";
     }
     throw std::logic_error("unknown answer shape");
 }
@@ -33,6 +34,7 @@ Expr shaped_literal(AnswerShape shape, std::vector<Expr> leaves) {
     case AnswerShape::Vector: return ex::vector(std::move(leaves));
     case AnswerShape::Matrix: return ex::matrix(3, 3, std::move(leaves));
     case AnswerShape::Parts: return ex::list({leaves[0], ex::vector({leaves[1], leaves[2], leaves[3]})});
+    case AnswerShape::AxisAngle: return ex::list({ex::vector({leaves[0], leaves[1], leaves[2]}), ex::degrees(leaves[3])});
     }
     throw std::logic_error("unknown answer shape");
 }

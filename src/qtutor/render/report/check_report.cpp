@@ -60,6 +60,7 @@ json value_json(const StudentAnswer& read) {
     case AnswerShape::Vector: return v;
     case AnswerShape::Matrix: return json::array({{v.at(0), v.at(1), v.at(2)}, {v.at(3), v.at(4), v.at(5)}, {v.at(6), v.at(7), v.at(8)}});
     case AnswerShape::Parts: return {{"real", v.at(0)}, {"vector", {v.at(1), v.at(2), v.at(3)}}};
+    case AnswerShape::AxisAngle: return {{"axis", {v.at(0), v.at(1), v.at(2)}}, {"angle", v.at(3)}};
     }
     throw std::logic_error("check_result_json: unknown shape");
 }
@@ -102,8 +103,11 @@ std::string score_decimal(double score) {
 }
 
 std::string score_fraction(const CheckResult& result) {
-    // Parts weigh the real part 3/6 and each vector component 1/6; others alike.
-    const bool parts = result.read && result.read->shape == AnswerShape::Parts && result.components.size() == 4;
+    // Parts weigh the real part 3/6 and each vector component 1/6 (axis-angle: the angle
+    // 3/6, each axis component 1/6); others alike.
+    const bool parts = result.read &&
+                       (result.read->shape == AnswerShape::Parts || result.read->shape == AnswerShape::AxisAngle) &&
+                       result.components.size() == 4;
     const std::size_t whole = parts ? 6 : std::max<std::size_t>(result.components.size(), 1);
     const auto got = static_cast<long long>(std::llround(result.score * static_cast<double>(whole)));
     return fmt::format("{}/{}", got, whole);
@@ -113,7 +117,8 @@ Expr read_expression(const StudentAnswer& read, const Answer& expected) {
     const Expr value = laid_out(read);
     if (read.shape != expected.shape) return value;
     const Expr& display = expected.display;
-    if (read.shape == AnswerShape::Parts && display && display->kind == ExprKind::List && display->children.size() == 2) {
+    const bool two_parts = read.shape == AnswerShape::Parts || read.shape == AnswerShape::AxisAngle;
+    if (two_parts && display && display->kind == ExprKind::List && display->children.size() == 2) {
         const Expr real_label = label_of(display->children[0]);
         const Expr vector_label = label_of(display->children[1]);
         if (real_label && vector_label) {

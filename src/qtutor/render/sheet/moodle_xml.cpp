@@ -183,6 +183,17 @@ std::vector<Number> in_stated_sign(const std::vector<Number>& q) {
     return negated;
 }
 
+// A half turn's axis is right either way; Moodle's boxes take one: the axis whose
+// first nonzero component is positive, as the question says.
+bool is_half_turn(const Answer& answer) {
+    return answer.shape == AnswerShape::AxisAngle && answer.values.at(3) == Number(180);
+}
+std::vector<Number> half_turn_axis_stated(const std::vector<Number>& values) {
+    std::vector<Number> axis = in_stated_sign(std::vector<Number>(values.begin(), values.begin() + 3));
+    axis.push_back(values.at(3));
+    return axis;
+}
+
 // Whether a question asks for the quaternion in_stated_sign.
 bool asks_stated_sign(const CheckPolicy& policy, AnswerShape shape) {
     return policy.accept_negated && shape == AnswerShape::Quaternion;
@@ -191,14 +202,23 @@ bool asks_stated_sign(const CheckPolicy& policy, AnswerShape shape) {
 // The answer line of a cloze question: the answer's names and brackets as the
 // chapter writes them, a gap for each component.
 std::string cloze_answer(const Answer& answer, int points, const CheckPolicy& policy, const MoodleHtml& html) {
-    const std::vector<Number> v = asks_stated_sign(policy, answer.shape) ? in_stated_sign(answer.values) : answer.values;
+    const std::vector<Number> v = asks_stated_sign(policy, answer.shape) ? in_stated_sign(answer.values)
+                                  : is_half_turn(answer)                 ? half_turn_axis_stated(answer.values)
+                                                                         : answer.values;
     if (!splits_into_whole_points(answer.shape, points)) {
         throw std::logic_error("cloze_answer: points that do not split into whole points for each box");
     }
     // Each box worth its component's share of the points, so Moodle's mark (the sum) is the sheet's.
     // One tolerance for every box, from the size of the whole answer, as `qtutor check` judges it.
-    const double tolerance = decimal_tolerance(answer.shape, v, policy);
-    auto g = [&](std::size_t i) { return gap(component_points(answer.shape, i, points), v.at(i), tolerance); };
+    // Axis-angle's axis and angle each have their own, as `qtutor check` judges them.
+    const bool axis_angle = answer.shape == AnswerShape::AxisAngle;
+    const std::span<const Number> all(v);
+    const double tolerance = axis_angle ? decimal_tolerance(AnswerShape::Vector, all.first(3), policy)
+                                        : decimal_tolerance(answer.shape, v, policy);
+    const double angle_tolerance = axis_angle ? decimal_tolerance(AnswerShape::Angle, all.last(1), policy) : tolerance;
+    auto g = [&](std::size_t i) {
+        return gap(component_points(answer.shape, i, points), v.at(i), axis_angle && i == 3 ? angle_tolerance : tolerance);
+    };
     switch (answer.shape) {
     case AnswerShape::Quaternion:
         return "<p>" + label(left_side(answer.display), html) + "[ " + g(0) + " , " + g(1) + " , " + g(2) + " , " +
@@ -214,6 +234,16 @@ std::string cloze_answer(const Answer& answer, int points, const CheckPolicy& po
         }
         return "<p>Real part: " + label(real_name, html) + g(0) + "</p>\n<p>Vector part: " +
                label(vector_name, html) + "( " + g(1) + " , " + g(2) + " , " + g(3) + " )</p>\n";
+    }
+    case AnswerShape::AxisAngle: {
+        Expr axis_name;
+        Expr angle_name;
+        if (answer.display && answer.display->kind == ExprKind::List && answer.display->children.size() == 2) {
+            axis_name = left_side(answer.display->children[0]);
+            angle_name = left_side(answer.display->children[1]);
+        }
+        return "<p>Axis: " + label(axis_name, html) + "( " + g(0) + " , " + g(1) + " , " + g(2) + " )</p>\n<p>Angle: " +
+               label(angle_name, html) + g(3) + " degrees</p>\n";
     }
     case AnswerShape::Matrix: {
         std::string out = "<p>" + label(left_side(answer.display), html) + "</p>\n<table>\n";
@@ -371,6 +401,10 @@ void MoodleXmlWriter::add(const SheetVariant& variant) {
         if (shape == AnswerShape::Angle) question_text += "<p>Give the angle in degrees, as a decimal number.</p>\n";
         question_text += "<p>Answer with decimals of at least " + std::to_string(policy.significant_figures) +
                          " significant figures (write \\(\\frac{\\sqrt{2}}{2}\\) as 0.707).</p>\n";
+        if (is_half_turn(solution.answer)) {
+            question_text += "<p>For a half turn (180°) the axis and its negative are both right: give the one whose "
+                             "first nonzero component is positive.</p>\n";
+        }
         if (asks_stated_sign(policy, shape)) {
             question_text += "<p>\\(q\\) and \\(-q\\) are the same rotation, so give the one with \\(w \\ge 0\\) "
                              "(when \\(w = 0\\), the one whose first nonzero component is positive): if yours has "

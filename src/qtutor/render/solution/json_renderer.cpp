@@ -84,6 +84,7 @@ private:
             return out;
         }
         case AnswerShape::Parts: return {{"real", leaf(values[0])}, {"vector", {leaf(values[1]), leaf(values[2]), leaf(values[3])}}};
+        case AnswerShape::AxisAngle: return {{"axis", {leaf(values[0]), leaf(values[1]), leaf(values[2])}}, {"angle", leaf(values[3])}};
         }
         throw std::logic_error("unknown answer shape");
     }
