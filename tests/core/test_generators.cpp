@@ -263,7 +263,8 @@ TEST(Generators, EasyDrawsAreExactAndNice) {
             SplitMix64 rng(derive_seed(77, info.name));
             for (int n = 0; n < 300; ++n) {
                 const Problem p = draw_problem(info.kind, Difficulty::Easy, generator_spec(), rng, form);
-                const bool unit_input = info.kind == Kind::Angle || info.kind == Kind::Matrix || info.kind == Kind::Rotate;
+                const bool unit_input = info.kind == Kind::Angle || info.kind == Kind::Matrix || info.kind == Kind::Rotate ||
+                                        info.kind == Kind::AxisAngle;
                 if (!unit_input) {
                     for (const auto& q : p.quaternions) {
                         for (const auto& c : q.components()) ASSERT_TRUE(is_small_integer(c, 3)) << canonical_key(p);
@@ -284,6 +285,12 @@ TEST(Generators, EasyDrawsAreExactAndNice) {
                 if (info.kind == Kind::Angle) {
                     const Number c = dot(p.quaternions[0], p.quaternions[1]);
                     ASSERT_TRUE(c.is_exact() && exact_acos(c.exact()).has_value()) << "not a special angle: " << canonical_key(p);
+                }
+                if (info.kind == Kind::AxisAngle) {
+                    // A unit rotation quaternion with w ≥ 0 by one of the special angles.
+                    ASSERT_EQ(norm_squared(p.quaternions[0]), Number(1)) << canonical_key(p);
+                    ASSERT_GE(p.quaternions[0].w.sign(), 0) << canonical_key(p);
+                    ASSERT_TRUE(special.contains(solve(p).answer.values[3].to_double())) << canonical_key(p);
                 }
                 if (info.kind == Kind::Matrix) {
                     for (const auto& row : rotation_matrix(p.quaternions[0]).rows) {

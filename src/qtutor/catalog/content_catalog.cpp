@@ -249,7 +249,8 @@ DifficultyRange parse_difficulty(const Json& object, const std::string& path) {
     if (object.contains("axis_angle")) {
         const Json& axis_angle = object.at("axis_angle");
         const std::string apath = path + ".axis_angle";
-        check_keys(axis_angle, apath, {"negated_percent", "scaled_percent"});
+        check_keys(axis_angle, apath, {"general_percent", "negated_percent", "scaled_percent"});
+        range.axis_angle.general_percent = percent_at(axis_angle, "general_percent", apath);
         range.axis_angle.negated_percent = percent_at(axis_angle, "negated_percent", apath);
         range.axis_angle.scaled_percent = percent_at(axis_angle, "scaled_percent", apath);
     }

@@ -407,7 +407,7 @@ void from_matrix_mistakes(Collector& c, const Problem& p) {
 }
 
 void axis_angle_mistakes(Collector& c, const Problem& p) {
-    const AxisAndAngle right = axis_and_angle(p.quaternions.at(0));
+    const AxisAndAngle right = rotation_axis_angle(p.quaternions.at(0));
     const auto with_angle = [](const Vec3& axis, const Number& degrees) {
         std::vector<Number> values = values_of(axis);
         values.push_back(degrees);

@@ -167,9 +167,12 @@ struct ComposeRange {
     friend bool operator==(const ComposeRange&, const ComposeRange&) = default;
 };
 
-// The quaternions of kind axis-angle: rotation(axis, angle) negated with negated_percent %
-// chance (w < 0: the sign step), and times 2 or 3 with scaled_percent % (not unit: normalize first).
+// The quaternions of kind axis-angle: with general_percent % chance any quaternion of the
+// level's components (not unit, w of either sign, θ mostly a decimal); else rotation(axis,
+// angle) of the level's axes and angles (only where q is exact), negated with negated_percent %
+// chance (w < 0: the sign step), and times 2 or 3 with scaled_percent % (normalize first).
 struct AxisAngleRange {
+    int general_percent = 0;
     int negated_percent = 0;
     int scaled_percent = 0;
 

@@ -94,16 +94,25 @@ std::optional<Problem> from_matrix_candidate(Kind kind, OperandForm, DrawContext
 }
 
 std::optional<Problem> axis_angle_candidate(Kind kind, OperandForm, DrawContext& draw) {
+    const AxisAngleRange& range = draw.range().axis_angle;
+    Problem p;
+    p.kind = kind;
+    // Any quaternion of the level's components: normalized first, w of either sign, θ a decimal
+    // unless w/L(q) is a special cosine.
+    if (draw.rng().chance(range.general_percent)) {
+        p.quaternions = {draw.quaternion()};
+        if (p.quaternions[0].vector().is_zero()) return std::nullopt;
+        return p;
+    }
     const Vec3 axis = draw.axis();
     const Angle angle = draw.angle(draw.range().angles, true);
     Quaternion q = rotation_quaternion(axis, angle);
-    const AxisAngleRange& range = draw.range().axis_angle;
+    // The key writes operands exactly: a q with no exact form (cos 2.5°) is no exercise.
+    if (!is_exact(q)) return std::nullopt;
     // −q turns alike; its w < 0 asks for the sign step (none for w = 0, a half turn).
     if (draw.rng().chance(range.negated_percent)) q = -q;
     // k·q with N(q) = k² asks for the normalization first.
     if (draw.rng().chance(range.scaled_percent)) q = Number(draw.rng().uniform(2, 3)) * q;
-    Problem p;
-    p.kind = kind;
     p.quaternions = {q};
     return p;
 }

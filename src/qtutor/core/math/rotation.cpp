@@ -64,7 +64,7 @@ Number exact_or_approximate_sqrt(const Number& x) {
     return x.sqrt();
 }
 
-AxisAndAngle axis_and_angle(const Quaternion& q) {
+AxisAndAngle rotation_axis_angle(const Quaternion& q) {
     const Number n = norm_squared(q);
     if (n.is_zero()) throw MathError("the zero quaternion is not a rotation");
     Quaternion unit = n == Number(1) ? q : normalized(q);

@@ -41,7 +41,7 @@ struct AxisAndAngle {
     Vec3 axis;
     Angle angle;
 };
-AxisAndAngle axis_and_angle(const Quaternion& q);
+AxisAndAngle rotation_axis_angle(const Quaternion& q);
 
 // √x exactly where Exact can write it (a rational, or a nested root that denests), else approximate.
 Number exact_or_approximate_sqrt(const Number& x);

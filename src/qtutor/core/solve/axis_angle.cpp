@@ -14,7 +14,7 @@ namespace qtutor::solvers {
 Solution solve_axis_angle(const Quaternion& q) {
     // Refuses the zero quaternion and θ = 0 before any step is written.
     refuse_zero_quaternion(q, Kind::AxisAngle);
-    const AxisAndAngle result = axis_and_angle(q);
+    const AxisAndAngle result = rotation_axis_angle(q);
     Solution s;
     s.given = ex::list({given_quaternion(names::q(), q)});
 

@@ -9,7 +9,7 @@ namespace qtutor::solvers {
 
 // Kind axis-angle: q normalized first when N(q) ≠ 1 (N, L, q/L shown), −q taken when
 // w < 0 (the same rotation, so that θ is in [0°, 180°]), θ, sin(θ/2) and v̂. Throws
-// MathError for the zero quaternion and for θ = 0 (no axis), as axis_and_angle.
+// MathError for the zero quaternion and for θ = 0 (no axis), as rotation_axis_angle.
 Solution solve_axis_angle(const Quaternion& q);
 
 } // namespace qtutor::solvers

@@ -146,7 +146,7 @@ Answer from_matrix_answer(const Problem& p) {
 Solution axis_angle_solution(const Problem& p) { return solve_axis_angle(p.quaternions[0]); }
 Answer axis_angle_answer(const Problem& p) {
     refuse_zero_quaternion(p.quaternions[0], Kind::AxisAngle);
-    const AxisAndAngle result = axis_and_angle(p.quaternions[0]);
+    const AxisAndAngle result = rotation_axis_angle(p.quaternions[0]);
     std::vector<Number> values = values_of(result.axis);
     Forms forms = guessed_forms(values);
     values.push_back(result.angle.degrees);

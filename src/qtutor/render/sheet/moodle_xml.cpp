@@ -199,6 +199,15 @@ bool asks_stated_sign(const CheckPolicy& policy, AnswerShape shape) {
     return policy.accept_negated && shape == AnswerShape::Quaternion;
 }
 
+// The names before '=' of a two-part answer's display (parts: a and v⃗; axis-angle: v̂ and θ),
+// or empty ones.
+std::pair<Expr, Expr> names_of_two_parts(const Answer& answer) {
+    if (answer.display && answer.display->kind == ExprKind::List && answer.display->children.size() == 2) {
+        return {left_side(answer.display->children[0]), left_side(answer.display->children[1])};
+    }
+    return {};
+}
+
 // The answer line of a cloze question: the answer's names and brackets as the
 // chapter writes them, a gap for each component.
 std::string cloze_answer(const Answer& answer, int points, const CheckPolicy& policy, const MoodleHtml& html) {
@@ -226,22 +235,12 @@ std::string cloze_answer(const Answer& answer, int points, const CheckPolicy& po
     case AnswerShape::Vector:
         return "<p>" + label(left_side(answer.display), html) + "( " + g(0) + " , " + g(1) + " , " + g(2) + " )</p>\n";
     case AnswerShape::Parts: {
-        Expr real_name;
-        Expr vector_name;
-        if (answer.display && answer.display->kind == ExprKind::List && answer.display->children.size() == 2) {
-            real_name = left_side(answer.display->children[0]);
-            vector_name = left_side(answer.display->children[1]);
-        }
+        const auto [real_name, vector_name] = names_of_two_parts(answer);
         return "<p>Real part: " + label(real_name, html) + g(0) + "</p>\n<p>Vector part: " +
                label(vector_name, html) + "( " + g(1) + " , " + g(2) + " , " + g(3) + " )</p>\n";
     }
     case AnswerShape::AxisAngle: {
-        Expr axis_name;
-        Expr angle_name;
-        if (answer.display && answer.display->kind == ExprKind::List && answer.display->children.size() == 2) {
-            axis_name = left_side(answer.display->children[0]);
-            angle_name = left_side(answer.display->children[1]);
-        }
+        const auto [axis_name, angle_name] = names_of_two_parts(answer);
         return "<p>Axis: " + label(axis_name, html) + "( " + g(0) + " , " + g(1) + " , " + g(2) + " )</p>\n<p>Angle: " +
                label(angle_name, html) + g(3) + " degrees</p>\n";
     }
