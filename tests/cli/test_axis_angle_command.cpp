@@ -106,7 +106,8 @@ TEST(AxisAngleCommand, SolveShowsTheStepsAndRefusesATurnByNothingInOneLine) {
     const auto ok = qtutor_run({"solve", "axis-angle", "[1/2,1/2,1/2,1/2]"});
     EXPECT_EQ(ok.status, 0) << ok.err;
     EXPECT_NE(ok.out.find("θ = 120°"), std::string::npos) << ok.out;
-    EXPECT_NE(ok.out.find("v̂ = (√3/3, √3/3, √3/3)"), std::string::npos) << ok.out;
+    // Divided by sin 60° = √3/2: the chapter's 1/√3 (as normalize writes 1/√7).
+    EXPECT_NE(ok.out.find("v̂ = (1/√3, 1/√3, 1/√3)"), std::string::npos) << ok.out;
     for (const std::string q : {"[1,0,0,0]", "[-2,0,0,0]", "[0,0,0,0]"}) {
         const auto r = qtutor_run({"solve", "axis-angle", q});
         EXPECT_EQ(r.status, 2) << q;

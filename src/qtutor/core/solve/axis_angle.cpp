@@ -46,7 +46,7 @@ Solution solve_axis_angle(const Quaternion& q) {
     s.steps.push_back(step("axis_angle.angle",
                            chain({names::theta(), ex::product({ex::num(2), ex::apply(Function::Acos, w)}),
                                   ex::product({ex::num(2), ex::apply(Function::Acos, ex::num(unit.w, w_form))}),
-                                  ex::product({ex::num(2), degrees_of(half)}), degrees_of(result.angle)})));
+                                  ex::product({ex::num(2), degrees_of(half)}, ProductStyle::Dot), degrees_of(result.angle)})));
 
     // sin(θ/2) = √(1 − w²), which is L(v⃗) for a unit q.
     const Number square = Number(1) - unit.w * unit.w;
