@@ -14,6 +14,7 @@
 #include "qtutor/core/math/quaternion.hpp"
 #include "qtutor/core/math/rotation.hpp"
 #include "qtutor/core/solve/solve.hpp"
+#include "qtutor/render/sheet/sheet_documents.hpp"
 #include "support/answer_key_fixture.hpp"
 #include "support/answer_text.hpp"
 #include "support/run_process.hpp"
