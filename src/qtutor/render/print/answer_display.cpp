@@ -54,9 +54,16 @@ Expr decimal_answer(const Answer& answer, const Expr& exact, const PrintOptions&
         leaves.push_back(ex::num(is_terminating_decimal(value) ? value : Number::approximate(value.to_double())));
     }
     Expr rounded = shaped_literal(answer.shape, std::move(leaves));
-    if (exact && exact->kind == ExprKind::Chain && exact->children.size() >= 2 &&
-        exact->children.front()->kind != ExprKind::Number) {
+    const auto labelled = [](const Expr& e) {
+        return e && e->kind == ExprKind::Chain && e->children.size() >= 2 && e->children.front()->kind != ExprKind::Number;
+    };
+    if (labelled(exact)) {
         rounded = ex::chain({exact->children.front(), rounded}, {Relation::Approx});
+    } else if (answer.shape == AnswerShape::AxisAngle && exact && exact->kind == ExprKind::List &&
+               exact->children.size() == 2 && labelled(exact->children[0]) && labelled(exact->children[1])) {
+        // v̂ ≈ (…), θ ≈ …°: each part with its own label.
+        rounded = ex::list({ex::chain({exact->children[0]->children.front(), rounded->children[0]}, {Relation::Approx}),
+                            ex::chain({exact->children[1]->children.front(), rounded->children[1]}, {Relation::Approx})});
     }
     const int places = answer.shape == AnswerShape::Angle ? options.degree_decimals : options.decimals;
     return ex::list({rounded, ex::text("to " + std::to_string(places) + " decimal places")});
