@@ -120,6 +120,11 @@ std::string degeneracy(const Problem& p) {
             if (!needs(0, 0, true, true, false) || !p.axis2 || !p.angle2) return "wrong operands";
             if (cross(*p.axis, *p.axis2).is_zero()) return "parallel axes";
             break;
+        case Kind::AxisAngle:
+            if (!needs(1, 0, false, false, false)) return "wrong operands";
+            if (norm_squared(p.quaternions[0]).is_zero()) return "the zero quaternion";
+            if (p.quaternions[0].vector().is_zero()) return "no turn";
+            break;
         case Kind::FromMatrix:
             if (!needs(0, 0, false, false, false) || !p.matrix) return "wrong operands";
             if (!is_rotation_matrix(*p.matrix)) return "not a rotation";
@@ -137,7 +142,7 @@ TEST(Generators, SameSeedGivesIdenticalExercises) {
     for (const Difficulty d : all_difficulties) {
         const auto a = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
         const auto b = generate_exercises(all_slugs(), 4, d, generator_spec(), 2026);
-        ASSERT_EQ(a.size(), 18u * 4u); // the chapter's fourteen sections and issue 16's four
+        ASSERT_EQ(a.size(), 19u * 4u); // the chapter's fourteen sections and issue 16's five
         EXPECT_EQ(keys_of(a), keys_of(b)) << difficulty_name(d);
     }
 }
@@ -258,7 +263,8 @@ TEST(Generators, EasyDrawsAreExactAndNice) {
             SplitMix64 rng(derive_seed(77, info.name));
             for (int n = 0; n < 300; ++n) {
                 const Problem p = draw_problem(info.kind, Difficulty::Easy, generator_spec(), rng, form);
-                const bool unit_input = info.kind == Kind::Angle || info.kind == Kind::Matrix || info.kind == Kind::Rotate;
+                const bool unit_input = info.kind == Kind::Angle || info.kind == Kind::Matrix || info.kind == Kind::Rotate ||
+                                        info.kind == Kind::AxisAngle;
                 if (!unit_input) {
                     for (const auto& q : p.quaternions) {
                         for (const auto& c : q.components()) ASSERT_TRUE(is_small_integer(c, 3)) << canonical_key(p);
@@ -279,6 +285,12 @@ TEST(Generators, EasyDrawsAreExactAndNice) {
                 if (info.kind == Kind::Angle) {
                     const Number c = dot(p.quaternions[0], p.quaternions[1]);
                     ASSERT_TRUE(c.is_exact() && exact_acos(c.exact()).has_value()) << "not a special angle: " << canonical_key(p);
+                }
+                if (info.kind == Kind::AxisAngle) {
+                    // A unit rotation quaternion with w ≥ 0 by one of the special angles.
+                    ASSERT_EQ(norm_squared(p.quaternions[0]), Number(1)) << canonical_key(p);
+                    ASSERT_GE(p.quaternions[0].w.sign(), 0) << canonical_key(p);
+                    ASSERT_TRUE(special.contains(solve(p).answer.values[3].to_double())) << canonical_key(p);
                 }
                 if (info.kind == Kind::Matrix) {
                     for (const auto& row : rotation_matrix(p.quaternions[0]).rows) {
@@ -441,12 +453,13 @@ TEST(ResolveSections, SlugsChapterNumbersKindsAndAll) {
     EXPECT_EQ(resolve_sections({"rodrigues", "exp"}, generator_spec()), (V{"matrix:rodrigues", "exponential"}));
     EXPECT_EQ(resolve_sections({"norm:length"}, generator_spec()), (V{"norm:length"}));
     EXPECT_EQ(resolve_sections({"sums:combine+add"}, generator_spec()), (V{"sums"}));
-    // `all` and chapter numbers leave out the optional sections, units, compose, from-matrix and word-problems.
+    // `all` and chapter numbers leave out the optional sections, units, compose, from-matrix, axis-angle and word-problems.
     V chapter = all_slugs();
     std::erase(chapter, "units");
     std::erase(chapter, "compose");
     std::erase(chapter, "from-matrix");
     std::erase(chapter, "word-problems");
+    std::erase(chapter, "axis-angle");
     EXPECT_EQ(resolve_sections({"all"}, generator_spec()), chapter);
     EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).front(), "rotate");
     EXPECT_EQ(resolve_sections({"rotate", "all"}, generator_spec()).size(), 14u);
@@ -455,6 +468,7 @@ TEST(ResolveSections, SlugsChapterNumbersKindsAndAll) {
     EXPECT_EQ(resolve_sections({"all", "compose"}, generator_spec()).back(), "compose");
     EXPECT_EQ(resolve_sections({"units", "compose"}, generator_spec()), (V{"units", "compose"}));
     EXPECT_EQ(resolve_sections({"10", "from-matrix"}, generator_spec()), (V{"matrix", "from-matrix"}));
+    EXPECT_EQ(resolve_sections({"6", "axis-angle"}, generator_spec()), (V{"rotation", "axis-angle"}));
 }
 
 TEST(ResolveSections, UnknownNamesListTheValidOnes) {

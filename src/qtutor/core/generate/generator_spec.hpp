@@ -172,6 +172,18 @@ struct ComposeRange {
     friend bool operator==(const ComposeRange&, const ComposeRange&) = default;
 };
 
+// The quaternions of kind axis-angle: with general_percent % chance any quaternion of the
+// level's components (not unit, w of either sign, θ mostly a decimal); else rotation(axis,
+// angle) of the level's axes and angles (only where q is exact), negated with negated_percent %
+// chance (w < 0: the sign step), and times 2 or 3 with scaled_percent % (normalize first).
+struct AxisAngleRange {
+    int general_percent = 0;
+    int negated_percent = 0;
+    int scaled_percent = 0;
+
+    friend bool operator==(const AxisAngleRange&, const AxisAngleRange&) = default;
+};
+
 // Everything the generators draw from at one difficulty.
 struct DifficultyRange {
     std::string description{}; // one line for a sheet's header or --help
@@ -186,6 +198,7 @@ struct DifficultyRange {
     LevelCaps caps;
     UnitsRange units;
     ComposeRange compose;
+    AxisAngleRange axis_angle;
 
     friend bool operator==(const DifficultyRange&, const DifficultyRange&) = default;
 };

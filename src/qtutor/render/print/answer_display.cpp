@@ -17,6 +17,7 @@ const char* answer_shape_name(AnswerShape shape) {
     case AnswerShape::Vector: return "vector";
     case AnswerShape::Matrix: return "matrix";
     case AnswerShape::Parts: return "parts";
+    case AnswerShape::AxisAngle: return "axis-angle";
     }
     throw std::logic_error("unknown answer shape");
 }
@@ -33,6 +34,7 @@ Expr shaped_literal(AnswerShape shape, std::vector<Expr> leaves) {
     case AnswerShape::Vector: return ex::vector(std::move(leaves));
     case AnswerShape::Matrix: return ex::matrix(3, 3, std::move(leaves));
     case AnswerShape::Parts: return ex::list({leaves[0], ex::vector({leaves[1], leaves[2], leaves[3]})});
+    case AnswerShape::AxisAngle: return ex::list({ex::vector({leaves[0], leaves[1], leaves[2]}), ex::degrees(leaves[3])});
     }
     throw std::logic_error("unknown answer shape");
 }
@@ -52,9 +54,16 @@ Expr decimal_answer(const Answer& answer, const Expr& exact, const PrintOptions&
         leaves.push_back(ex::num(is_terminating_decimal(value) ? value : Number::approximate(value.to_double())));
     }
     Expr rounded = shaped_literal(answer.shape, std::move(leaves));
-    if (exact && exact->kind == ExprKind::Chain && exact->children.size() >= 2 &&
-        exact->children.front()->kind != ExprKind::Number) {
+    const auto labelled = [](const Expr& e) {
+        return e && e->kind == ExprKind::Chain && e->children.size() >= 2 && e->children.front()->kind != ExprKind::Number;
+    };
+    if (labelled(exact)) {
         rounded = ex::chain({exact->children.front(), rounded}, {Relation::Approx});
+    } else if (answer.shape == AnswerShape::AxisAngle && exact && exact->kind == ExprKind::List &&
+               exact->children.size() == 2 && labelled(exact->children[0]) && labelled(exact->children[1])) {
+        // v̂ ≈ (…), θ ≈ …°: each part with its own label.
+        rounded = ex::list({ex::chain({exact->children[0]->children.front(), rounded->children[0]}, {Relation::Approx}),
+                            ex::chain({exact->children[1]->children.front(), rounded->children[1]}, {Relation::Approx})});
     }
     const int places = answer.shape == AnswerShape::Angle ? options.degree_decimals : options.decimals;
     return ex::list({rounded, ex::text("to " + std::to_string(places) + " decimal places")});
