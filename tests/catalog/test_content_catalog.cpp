@@ -71,7 +71,7 @@ TEST(ContentCatalog, ParsesAndHasTheFourteenSectionsInOrder) {
                                                   "9.b", "10"}));
     // Issue 16's, after the chapter's fourteen: `all` leaves them out.
     EXPECT_EQ(optional, (std::vector<std::string>{"units", "compose", "from-matrix", "axis-angle", "word-problems"}));
-    EXPECT_EQ(spec.sections.size(), 18U);
+    EXPECT_EQ(spec.sections.size(), 19U);
     EXPECT_EQ(resolve_sections({"all"}, spec), slugs);
 }
 
@@ -209,21 +209,21 @@ TEST(ContentCatalog, BadContentIsRejectedPrecisely) {
                     "sections[1].exercises[0].points: 0 is outside [1, 100]");
     expect_rejected([](auto& j) { j["sections"][1]["exercises"][0].erase("points"); },
                     "sections[1].exercises[0]: missing key \"points\"");
-    // Word problems (sections[17]): a story is worth its kind's points, named once, of a kind taught elsewhere.
-    expect_rejected([](auto& j) { j["sections"][17]["exercises"][0]["points"] = 8; },
-                    "sections[17].exercises[0]: unknown key \"points\"");
-    expect_rejected([](auto& j) { j["sections"][17]["exercises"][1]["story"] = "robot-joint"; },
-                    "sections[17].exercises[1].story: story \"robot-joint\" appears twice");
-    expect_rejected([](auto& j) { j["sections"][17]["exercises"][1]["kind"] = "compose"; },
-                    "sections[17].exercises[1].kind: kind \"compose\" is twice in the section");
+    // Word problems (sections[18]): a story is worth its kind's points, named once, of a kind taught elsewhere.
+    expect_rejected([](auto& j) { j["sections"][18]["exercises"][0]["points"] = 8; },
+                    "sections[18].exercises[0]: unknown key \"points\"");
+    expect_rejected([](auto& j) { j["sections"][18]["exercises"][1]["story"] = "robot-joint"; },
+                    "sections[18].exercises[1].story: story \"robot-joint\" appears twice");
+    expect_rejected([](auto& j) { j["sections"][18]["exercises"][1]["kind"] = "compose"; },
+                    "sections[18].exercises[1].kind: kind \"compose\" is twice in the section");
     expect_rejected(
         [](auto& j) {
-            j["sections"][17]["exercises"][1].erase("story");
-            j["sections"][17]["exercises"][1]["points"] = 9;
+            j["sections"][18]["exercises"][1].erase("story");
+            j["sections"][18]["exercises"][1]["points"] = 9;
         },
-        "sections[17].exercises[1]: a section has stories in all its exercises or in none");
+        "sections[18].exercises[1]: a section has stories in all its exercises or in none");
     expect_rejected([](auto& j) { j["sections"].erase(15); },
-                    "sections[16].exercises[0].kind: the story \"robot-joint\" tells a kind no section teaches");
+                    "sections[17].exercises[0].kind: the story \"robot-joint\" tells a kind no section teaches");
     EXPECT_THROW(parse_sections_content("{ not json"), std::logic_error);
 }
 

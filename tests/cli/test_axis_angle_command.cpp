@@ -33,11 +33,8 @@ ProcessResult qtutor_run(const std::vector<std::string>& args) { return run_proc
 TEST(AxisAngleCommand, ItsSectionMakesSheetsInEveryFormatAtEveryLevel) {
     const bool practice = practice_pages_available();
     for (const std::string level : {"easy", "medium", "hard"}) {
-        const fs::path out = fresh_folder("axis-angle-" + level);
-        const auto r = qtutor_run({"sheet", "--sections", "axis-angle", "--count", "3", "--seed", "10", "--difficulty",
-                                   level, "--formats", practice ? "md,tex,json,html,moodle,practice" : "md,tex,json,html,moodle",
-                                   "--quiet", "--force", "--out", out.string()});
-        ASSERT_EQ(r.status, 0) << r.err;
+        const fs::path out = sheet_in_every_format("axis-angle-" + level, {"--sections", "axis-angle", "--count", "3",
+                                                                           "--seed", "10", "--difficulty", level});
         const json key = json::parse(read_text(out / "answer-key.json"));
         const auto& items = key.at("variants").at(0).at("items");
         ASSERT_EQ(items.size(), 3U);
