@@ -24,12 +24,6 @@ using nlohmann::json;
 using namespace qtutor;
 using namespace qtutor::testing;
 
-namespace {
-
-ProcessResult qtutor_run(const std::vector<std::string>& args) { return run_process(QTUTOR_BINARY, args); }
-
-} // namespace
-
 TEST(AxisAngleCommand, ItsSectionMakesSheetsInEveryFormatAtEveryLevel) {
     const bool practice = practice_pages_available();
     for (const std::string level : {"easy", "medium", "hard"}) {
@@ -85,14 +79,14 @@ TEST(AxisAngleCommand, CheckShowsWhatItReadAndNamesTheUndoubledAngle) {
     const fs::path key = make_key(fresh_folder("axis-angle-check"), {"--sections", "axis-angle", "--seed", "5", "--count", "1"});
     const Problem p = item_problem(key_item(key, "axis-angle-1"));
     const Answer right = solve(p).answer;
-    auto r = qtutor_run({"check", "--key", key.string(), "--item", "axis-angle-1", "--answer",
+    auto r = run_qtutor({"check", "--key", key.string(), "--item", "axis-angle-1", "--answer",
                          answer_text(AnswerShape::AxisAngle, right.values)});
     EXPECT_EQ(r.status, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("Verdict: correct"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("Read as: v̂ = ("), std::string::npos) << r.out;
     std::vector<Number> halved = right.values;
     halved[3] = halved[3] / Number(2);
-    r = qtutor_run({"check", "--key", key.string(), "--item", "axis-angle-1", "--answer",
+    r = run_qtutor({"check", "--key", key.string(), "--item", "axis-angle-1", "--answer",
                     answer_text(AnswerShape::AxisAngle, halved), "--format", "json"});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     const json report = json::parse(r.out);
@@ -101,17 +95,17 @@ TEST(AxisAngleCommand, CheckShowsWhatItReadAndNamesTheUndoubledAngle) {
 }
 
 TEST(AxisAngleCommand, SolveShowsTheStepsAndRefusesATurnByNothingInOneLine) {
-    const auto ok = qtutor_run({"solve", "axis-angle", "[1/2,1/2,1/2,1/2]"});
+    const auto ok = run_qtutor({"solve", "axis-angle", "[1/2,1/2,1/2,1/2]"});
     EXPECT_EQ(ok.status, 0) << ok.err;
     EXPECT_NE(ok.out.find("θ = 120°"), std::string::npos) << ok.out;
     // Divided by sin 60° = √3/2: the chapter's 1/√3 (as normalize writes 1/√7).
     EXPECT_NE(ok.out.find("v̂ = (1/√3, 1/√3, 1/√3)"), std::string::npos) << ok.out;
     for (const std::string q : {"[1,0,0,0]", "[-2,0,0,0]", "[0,0,0,0]"}) {
-        const auto r = qtutor_run({"solve", "axis-angle", q});
+        const auto r = run_qtutor({"solve", "axis-angle", q});
         EXPECT_EQ(r.status, 2) << q;
         EXPECT_TRUE(r.out.empty()) << r.out;
         ASSERT_FALSE(r.err.empty());
         EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
     }
-    EXPECT_EQ(qtutor_run({"solve", "axis-angle", "[1,2,3]"}).status, 2);
+    EXPECT_EQ(run_qtutor({"solve", "axis-angle", "[1,2,3]"}).status, 2);
 }

@@ -22,12 +22,6 @@ using nlohmann::json;
 using namespace qtutor;
 using namespace qtutor::testing;
 
-namespace {
-
-ProcessResult qtutor_run(const std::vector<std::string>& args) { return run_process(QTUTOR_BINARY, args); }
-
-} // namespace
-
 TEST(FromMatrixCommand, ItsSectionMakesSheetsInEveryFormatAtEveryLevel) {
     const bool practice = practice_pages_available();
     for (const std::string level : {"easy", "medium", "hard"}) {
@@ -75,14 +69,14 @@ TEST(FromMatrixCommand, CheckAcceptsMinusQAndNamesTheTranspose) {
     const Answer right = solve(p).answer;
     std::vector<Number> negated;
     for (const Number& v : right.values) negated.push_back(-v);
-    auto r = qtutor_run({"check", "--key", key.string(), "--item", "from-matrix-1", "--answer",
+    auto r = run_qtutor({"check", "--key", key.string(), "--item", "from-matrix-1", "--answer",
                          answer_text(AnswerShape::Quaternion, negated)});
     EXPECT_EQ(r.status, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("Verdict: correct"), std::string::npos) << r.out;
     // The quaternion of Rᵀ is q̃.
     const Quaternion q{right.values[0], right.values[1], right.values[2], right.values[3]};
     const Quaternion wrong = conjugate(q);
-    r = qtutor_run({"check", "--key", key.string(), "--item", "from-matrix-1", "--answer",
+    r = run_qtutor({"check", "--key", key.string(), "--item", "from-matrix-1", "--answer",
                     answer_text(AnswerShape::Quaternion, {wrong.w, wrong.x, wrong.y, wrong.z}), "--format", "json"});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     EXPECT_EQ(json::parse(r.out).at("mistake").at("key"), "from_matrix.transposed") << r.out;
@@ -90,15 +84,15 @@ TEST(FromMatrixCommand, CheckAcceptsMinusQAndNamesTheTranspose) {
 
 TEST(FromMatrixCommand, SolveRefusesAMatrixThatIsNoRotationInOneLine) {
     for (const std::string m : {"[[1,0,0],[0,1,0],[0,0,-1]]", "[[1,1,0],[0,1,0],[0,0,1]]"}) {
-        const auto r = qtutor_run({"solve", "from-matrix", m});
+        const auto r = run_qtutor({"solve", "from-matrix", m});
         EXPECT_EQ(r.status, 2) << m;
         EXPECT_TRUE(r.out.empty()) << r.out;
         ASSERT_FALSE(r.err.empty());
         EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
     }
     // A matrix that cannot be read is an input error, shown with its position as every other.
-    EXPECT_EQ(qtutor_run({"solve", "from-matrix", "[[1,0],[0,1]]"}).status, 2);
-    const auto ok = qtutor_run({"solve", "from-matrix", "[[0,-1,0],[1,0,0],[0,0,1]]"});
+    EXPECT_EQ(run_qtutor({"solve", "from-matrix", "[[1,0],[0,1]]"}).status, 2);
+    const auto ok = run_qtutor({"solve", "from-matrix", "[[0,-1,0],[1,0,0],[0,0,1]]"});
     EXPECT_EQ(ok.status, 0) << ok.err;
     EXPECT_NE(ok.out.find("q = [√2/2, 0, 0, √2/2]"), std::string::npos) << ok.out;
 }

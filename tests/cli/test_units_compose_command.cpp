@@ -22,8 +22,6 @@ using namespace qtutor::testing;
 
 namespace {
 
-ProcessResult qtutor_run(const std::vector<std::string>& args) { return run_process(QTUTOR_BINARY, args); }
-
 std::vector<std::string> kinds_in(const fs::path& key) {
     std::vector<std::string> kinds;
     const json parsed = json::parse(read_text(key));
@@ -42,7 +40,7 @@ bool contains(const std::vector<std::string>& list, const std::string& x) {
 TEST(UnitsComposeCommand, TheirSectionsMakeSheetsInEveryFormatAtEveryLevel) {
     for (const std::string level : {"easy", "medium", "hard"}) {
         const fs::path out = fresh_folder("units-compose-" + level);
-        const auto r = qtutor_run({"sheet", "--sections", "units,compose", "--count", "3", "--seed", "16", "--difficulty",
+        const auto r = run_qtutor({"sheet", "--sections", "units,compose", "--count", "3", "--seed", "16", "--difficulty",
                                    level, "--formats", "md,tex,json,html,moodle", "--quiet", "--force", "--out",
                                    out.string()});
         ASSERT_EQ(r.status, 0) << r.err;
@@ -96,12 +94,12 @@ TEST(UnitsComposeCommand, CheckJudgesThem) {
     const Answer compose_right = solve(compose).answer;
 
     // Right, and −q for the rotation.
-    auto r = qtutor_run({"check", "--key", key.string(), "--item", "units-1", "--answer",
+    auto r = run_qtutor({"check", "--key", key.string(), "--item", "units-1", "--answer",
                          answer_text(AnswerShape::Quaternion, units_right.values)});
     EXPECT_EQ(r.status, 0) << r.out << r.err;
     std::vector<Number> negated;
     for (const Number& v : compose_right.values) negated.push_back(-v);
-    r = qtutor_run({"check", "--key", key.string(), "--item", "compose-1", "--answer",
+    r = run_qtutor({"check", "--key", key.string(), "--item", "compose-1", "--answer",
                     answer_text(AnswerShape::Quaternion, negated)});
     EXPECT_EQ(r.status, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("Verdict: correct"), std::string::npos) << r.out;
@@ -109,7 +107,7 @@ TEST(UnitsComposeCommand, CheckJudgesThem) {
     // The units commuted, as a student who takes j i = k multiplies them.
     std::vector<Number> negative_units;
     for (const Number& v : units_right.values) negative_units.push_back(-v);
-    r = qtutor_run({"check", "--key", key.string(), "--item", "units-1", "--answer",
+    r = run_qtutor({"check", "--key", key.string(), "--item", "units-1", "--answer",
                     answer_text(AnswerShape::Quaternion, negative_units), "--format", "json"});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     const json units_check = json::parse(r.out);
@@ -120,7 +118,7 @@ TEST(UnitsComposeCommand, CheckJudgesThem) {
     const Quaternion q1 = rotation_quaternion(*compose.axis, *compose.angle);
     const Quaternion q2 = rotation_quaternion(*compose.axis2, *compose.angle2);
     const Quaternion wrong = q1 * q2;
-    r = qtutor_run({"check", "--key", key.string(), "--item", "compose-1", "--answer",
+    r = run_qtutor({"check", "--key", key.string(), "--item", "compose-1", "--answer",
                     answer_text(AnswerShape::Quaternion, {wrong.w, wrong.x, wrong.y, wrong.z})});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     EXPECT_NE(r.out.find("Mistake: Rotations multiplied in the wrong order"), std::string::npos) << r.out;
