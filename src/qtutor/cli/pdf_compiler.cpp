@@ -87,11 +87,10 @@ std::string missing_character(const std::string& log) {
     return end == std::string::npos ? "" : log.substr(start, end - start);
 }
 
-// pdflatex stopped where lualatex would go on: a character its fonts lack (the
-// preamble's error for a character inputenc does not know, a glyph missing from
-// the font, or a text command the encoding has not).
-bool needs_unicode_engine(const std::string& log) {
-    const std::string error = first_error(log);
+// pdflatex stopped, by its first error line, where lualatex would go on: a
+// character its fonts lack (the preamble's error for a character inputenc does
+// not know, a glyph missing from the font, or a text command the encoding has not).
+bool needs_unicode_engine(const std::string& error) {
     return error.find("needs LuaLaTeX") != std::string::npos || error.starts_with("Missing character:") ||
            error.find("unavailable in encoding") != std::string::npos;
 }
@@ -273,7 +272,7 @@ std::string pdf_or_error(TexRun run, const fs::path& engine, std::string_view fi
 std::string compile_pdf(const TexEngines& engines, std::string_view latex, std::string_view file,
                         const PdfLimits& limits) {
     TexRun run = run_tex(engines.pdflatex, latex, {}, limits);
-    if (run.pdf || !needs_unicode_engine(run.log.value_or(""))) return pdf_or_error(std::move(run), engines.pdflatex, file, limits);
+    if (run.pdf || !needs_unicode_engine(run.cause)) return pdf_or_error(std::move(run), engines.pdflatex, file, limits);
     if (!engines.lualatex) {
         run.cause += "; lualatex prints it, and is not installed (scripts/install-deps --pdf installs it)";
         return pdf_or_error(std::move(run), engines.pdflatex, file, limits);
